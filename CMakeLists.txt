@@ -44,9 +44,12 @@ add_subdirectory(asm)
 add_subdirectory(sim)
 add_subdirectory(sim/programs)
 add_subdirectory(sim/report)
+add_subdirectory(sim/accuracy)
+add_subdirectory(sim/stability)
+add_subdirectory(sim/speed)
 
 add_executable(maniac sim/app/main.cpp)
-target_link_libraries(maniac PRIVATE maniac_report maniac_programs maniac_sim maniac_asm maniac_emulator CLI11::CLI11)
+target_link_libraries(maniac PRIVATE maniac_accuracy maniac_stability maniac_speed maniac_report maniac_programs maniac_sim maniac_asm maniac_emulator CLI11::CLI11)
 
 enable_testing()
 add_subdirectory(tests)

@@ -12,6 +12,10 @@ void register_assembler_commands(CLI::App& app);  // asm/: asm, disasm
 void register_sim_commands(CLI::App& app);        // sim/: native, precision, ...
 void register_program_commands(CLI::App& app);    // sim/programs/: tape, compare, ...
 void register_report_commands(CLI::App& app);     // sim/report/: reproduce
+// The subcommands of `maniac bench`, one room each.
+void register_accuracy_commands(CLI::App& bench);   // sim/accuracy/
+void register_stability_commands(CLI::App& bench);  // sim/stability/
+void register_speed_commands(CLI::App& bench);      // sim/speed/
 
 // Ends the current command with this exit code (and no further message).
 [[noreturn]] inline void exit_with(int code) { throw CLI::RuntimeError(code); }

@@ -17,6 +17,9 @@ add_subdirectory(asm)
 add_subdirectory(sim)
 add_subdirectory(programs)
 add_subdirectory(report)
+add_subdirectory(accuracy)
+add_subdirectory(stability)
+add_subdirectory(speed)
 
 if(MANIAC_FUZZ)
   # A libFuzzer target and a short ctest run of it over its seed corpus.

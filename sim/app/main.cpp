@@ -13,6 +13,11 @@ int main(int argc, char** argv) {
   maniac::register_sim_commands(app);
   maniac::register_program_commands(app);
   maniac::register_report_commands(app);
+  CLI::App* bench = app.add_subcommand("bench", "Measure: accuracy against run time, stability under stress, emulator speed");
+  bench->require_subcommand(1);
+  maniac::register_accuracy_commands(*bench);
+  maniac::register_stability_commands(*bench);
+  maniac::register_speed_commands(*bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

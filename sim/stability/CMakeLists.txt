@@ -1,0 +1,6 @@
+# `maniac bench stability`: numerical stability under stress: long runs, time step, close encounters, ensembles, faults.
+add_library(maniac_stability STATIC
+  cli.cpp
+)
+target_include_directories(maniac_stability PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(maniac_stability PUBLIC maniac_programs maniac_sim maniac_emulator CLI11::CLI11)
