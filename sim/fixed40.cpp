@@ -278,9 +278,12 @@ void Fixed40Model::energies() {
 
 void Fixed40Model::step() {
   const bool leapfrog = scene_.integrator == Integrator::Leapfrog;
+  // The cycle counts from its first kick, as the program's does (it counts
+  // up before its integration phase), so an overflow in the kick or the drift
+  // names the same cycle as the machine's stop.
+  ++cycle_;
   kick();
   drift_and_bounce();
-  ++cycle_;
   choose_neighbours();
   forces();
   if (leapfrog) kick();

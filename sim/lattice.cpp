@@ -53,6 +53,15 @@ Lattice make_lattice(const Scene& s) {
   lat.state.vx.assign(xs.size(), s.velocity_x);
   lat.state.vy.assign(xs.size(), s.velocity_y);
   lat.state.mass = s.mass;
+  for (const PointShift& sh : s.shifts) {
+    if (sh.point < 0 || sh.point >= static_cast<int>(xs.size()))
+      throw InputError({s.file, sh.line, 0}, fmt::format("gas.shift names point {}, but the gas has {} points", sh.point, xs.size()),
+                       "a point index from 0");
+    lat.state.x[static_cast<std::size_t>(sh.point)] += sh.dx;
+    lat.state.y[static_cast<std::size_t>(sh.point)] += sh.dy;
+    lat.state.vx[static_cast<std::size_t>(sh.point)] += sh.dvx;
+    lat.state.vy[static_cast<std::size_t>(sh.point)] += sh.dvy;
+  }
   return lat;
 }
 

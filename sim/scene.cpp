@@ -180,7 +180,7 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   const toml::table* gas = r.section("gas");
   if (gas)
     r.only(*gas, "gas", {"spacing", "surface", "top", "prominence_base", "prominence_height", "prominence_centre", "points",
-                         "velocity", "mass"});
+                         "velocity", "mass", "shift"});
   s.prominence_centre = s.axis();
   r.number(gas, "gas", "spacing", s.spacing);
   r.number(gas, "gas", "surface", s.surface);
@@ -192,6 +192,20 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   if (gas && gas->get("points")) s.expected_points_line = static_cast<int>(gas->get("points")->source().begin.line);
   r.pair(gas, "gas", "velocity", s.velocity_x, s.velocity_y);
   r.number(gas, "gas", "mass", s.mass);
+  if (const toml::node* n = gas ? gas->get("shift") : nullptr) {
+    const auto* arr = n->as_array();
+    if (arr == nullptr) throw InputError(r.at(*n), "'gas.shift' is not an array", "[[point, dx, dy], ...]");
+    for (const auto& item : *arr) {
+      const auto* t = item.as_array();
+      const bool shape = t != nullptr && (t->size() == 3 || t->size() == 5) && (*t)[0].is_integer() &&
+                         std::all_of(t->begin() + 1, t->end(), [](const toml::node& v) { return v.is_number(); });
+      if (!shape) throw InputError(r.at(item), "a 'gas.shift' entry is not [point, dx, dy] or [point, dx, dy, vx, vy]",
+                                   "[point index, dx, dy] or [point index, dx, dy, vx, vy]");
+      const auto num = [&](std::size_t k) { return k < t->size() ? (*t)[k].value<double>().value() : 0.0; };
+      s.shifts.push_back({static_cast<int>((*t)[0].value<std::int64_t>().value()), num(1), num(2), num(3), num(4),
+                          static_cast<int>(item.source().begin.line)});
+    }
+  }
   r.require(s.spacing > 0 && s.spacing <= (s.right - s.left), gas, "gas", "spacing", "0 < spacing <= vessel width");
   r.require(s.surface >= s.bottom && s.surface < s.top, gas, "gas", "surface", "bottom <= surface < top");
   r.require(s.gas_top > s.surface && s.gas_top <= s.top, gas, "gas", "top", "surface < gas top <= vessel top");

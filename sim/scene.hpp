@@ -47,6 +47,16 @@ struct Walls {
   WallModel top = WallModel::Mirror;
 };
 
+// A point moved off its lattice site before the run, and optionally given a
+// velocity of its own on top of gas.velocity (gas.shift): the stress scenes'
+// close encounters and the ensembles' last-place perturbations.
+struct PointShift {
+  int point = 0;
+  double dx = 0.0, dy = 0.0;
+  double dvx = 0.0, dvy = 0.0;
+  int line = 0;  // where the file says it, for the error
+};
+
 struct Scene {
   std::string file;  // where it was read from ("" when built in code)
   std::string name = "scene";
@@ -68,6 +78,7 @@ struct Scene {
   int expected_points_line = 0;  // where the file says it, for the error
   double velocity_x = 0.0, velocity_y = 0.0;
   double mass = 1.0;
+  std::vector<PointShift> shifts;
 
   double a = 1.0;
   double alpha = 1.0;

@@ -1,8 +1,82 @@
 // `maniac bench stability`: numerical stability under stress: long runs, time step, close encounters, ensembles, faults.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "emulator/atomic_file.hpp"
 #include "emulator/cli.hpp"
+#include "emulator/input_error.hpp"
+#include "sim/stability/report.hpp"
 
 namespace maniac {
 
-void register_stability_commands(CLI::App& bench) { (void)bench; }
+namespace {
+
+struct StabilityArgs {
+  bool quick = false;
+  std::string out = "out/stability";
+  std::string cases;
+  int threads = 2;
+  int emulated_cycles = -1;
+};
+
+std::vector<std::string> split_cases(const std::string& list) {
+  if (list.empty()) return sim::stability::kCases;
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string c; std::getline(in, c, ',');) {
+    if (std::find(sim::stability::kCases.begin(), sim::stability::kCases.end(), c) == sim::stability::kCases.end()) {
+      std::string known;
+      for (const auto& k : sim::stability::kCases) known += (known.empty() ? "" : ", ") + k;
+      throw CLI::ValidationError("--cases", fmt::format("unknown case '{}' (expected some of: {})", c, known));
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace
+
+void register_stability_commands(CLI::App& bench) {
+  auto a = std::make_shared<StabilityArgs>();
+  CLI::App* cmd = bench.add_subcommand("stability", "Stability under stress: every case of docs/stability.md, written to DIR/stability.md with its plots");
+  cmd->add_flag("--quick", a->quick, "The reduced version (CI): fewer cycles, members, rates");
+  cmd->add_option("--out", a->out, "Output folder (default: out/stability)");
+  cmd->add_option("--cases", a->cases, "Comma-separated cases (default: all): long, step, encounter, sensitivity, symmetry, stale, jacobian, faults");
+  cmd->add_option("-j,--threads", a->threads, "Runs at once (default: 2)")->check(CLI::Range(1, 64));
+  cmd->add_option("--emulated-cycles", a->emulated_cycles,
+                  "Cycles of the long run on the emulator (default: 10000, --quick 20; 0: none)")
+      ->check(CLI::Range(0, 1000000));
+  cmd->callback([a] {
+    const std::vector<std::string> cases = split_cases(a->cases);
+    sim::stability::Options o;
+    o.quick = a->quick;
+    o.threads = a->threads;
+    const int emulated = a->emulated_cycles >= 0 ? a->emulated_cycles : (a->quick ? 20 : 10000);
+    std::string command = "maniac bench stability";
+    if (a->quick) command += " --quick";
+    if (!a->cases.empty()) command += " --cases " + a->cases;
+    if (a->emulated_cycles >= 0) command += fmt::format(" --emulated-cycles {}", a->emulated_cycles);
+    try {
+      const sim::stability::StabilityReport r = sim::stability::make_stability_report(o, cases, command, emulated);
+      std::filesystem::create_directories(a->out);
+      for (const auto& [name, bytes] : r.files) write_file_atomically(a->out + "/" + name, bytes);
+      write_file_atomically(a->out + "/stability.md", r.markdown);
+      fmt::print("wrote {}/stability.md and {} plots\n", a->out, r.files.size());
+      for (const auto& f : r.failures) fmt::print(stderr, "stability: {}\n", f);
+      if (!r.failures.empty()) exit_with(1);
+    } catch (const CLI::Error&) {
+      throw;
+    } catch (const InputError& e) {
+      fmt::print(stderr, "{}\n", e.what());
+      exit_with(2);
+    } catch (const std::filesystem::filesystem_error& e) {
+      fmt::print(stderr, "maniac bench stability: {}\n", e.what());
+      exit_with(1);
+    }
+  });
+}
 
 }  // namespace maniac
