@@ -49,7 +49,8 @@ class Reader {
   // Every key of `t` must be one of `known`; `where` names the table.
   void only(const toml::table& t, const std::string& where, std::initializer_list<const char*> known) const {
     for (const auto& [key, node] : t) {
-      const bool ok = std::any_of(known.begin(), known.end(), [&](const char* k) { return key.str() == k; });
+      const std::string_view name = key.str();  // clang 14 lets no lambda capture a structured binding
+      const bool ok = std::any_of(known.begin(), known.end(), [&](const char* k) { return name == k; });
       if (!ok) {
         std::string list;
         for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
