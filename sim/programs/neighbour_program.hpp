@@ -23,7 +23,7 @@ namespace maniac::sim {
 // program marks its sections with labels sec_NAME; they are added to the
 // image's symbols as sec.NAME, which is what the run report reads.
 struct NeighbourImage {
-  Image image;
+  maniac::Image image;  // maniac:: (the machine's), not sim::Image (a wall image) when sim/geometry.hpp comes first
   std::vector<std::string> diagnostics;  // empty when it assembled
   std::map<std::string, bool> right_half;  // labels of orders: true for a right order
   std::uint32_t symbol(const std::string& name) const;  // throws if absent
