@@ -2,10 +2,7 @@
 // located errors, never a crash, a hang or a sanitizer report. When the input
 // assembles, its image must survive the disassembler and the image file
 // format unchanged; that check turns the fuzzer into a round-trip test.
-//
-//   CXX=clang++-14 cmake -S . -B build-fuzz -DMANIAC_FUZZ=ON
-//   make -C build-fuzz fuzz_assembler
-//   build-fuzz/tests/asm/fuzz_assembler -max_total_time=600 corpus/ tests/fuzz/asm/
+// How to build and run it: docs/reliability.md.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
