@@ -17,7 +17,11 @@ endfunction()
 # ctest run of it (label fuzz) over its seeds in tests/fuzz/FOLDER/; what the
 # run finds goes to a scratch folder in the build tree (libFuzzer writes to its
 # first folder only). In every other build a plain test, NAME_replay, that
-# puts each file of tests/fuzz/FOLDER/ through the same checks.
+# puts each file of tests/fuzz/FOLDER/ through the same checks. The target
+# fuzz_targets builds them all (.ci/run).
+if(MANIAC_FUZZ)
+  add_custom_target(fuzz_targets)
+endif()
 function(maniac_fuzz_target name)
   cmake_parse_arguments(PARSE_ARGV 1 fuzz "" "SEEDS" "SOURCES;LIBS")
   set(seeds ${PROJECT_SOURCE_DIR}/tests/fuzz/${fuzz_SEEDS})
@@ -25,6 +29,7 @@ function(maniac_fuzz_target name)
     add_executable(${name} ${fuzz_SOURCES})
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
     target_link_libraries(${name} PRIVATE ${fuzz_LIBS})
+    add_dependencies(fuzz_targets ${name})
     set(scratch ${CMAKE_CURRENT_BINARY_DIR}/${name}-corpus)
     file(MAKE_DIRECTORY ${scratch})
     add_test(NAME ${name} COMMAND ${name} -max_total_time=30 -timeout=10 -rss_limit_mb=2048 ${scratch} ${seeds})
