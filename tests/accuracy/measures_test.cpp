@@ -1,0 +1,110 @@
+// The measures, the overrides, the result lines and the Pareto front.
+#include "sim/accuracy/measures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/accuracy/overrides.hpp"
+#include "sim/accuracy/report.hpp"
+#include "sim/accuracy/result.hpp"
+
+namespace maniac::accuracy {
+namespace {
+
+sim::State square(double shift) {
+  sim::State s;
+  s.resize(64);
+  for (int i = 0; i < 64; ++i) {
+    s.x[static_cast<std::size_t>(i)] = i % 8 + shift;
+    s.y[static_cast<std::size_t>(i)] = i / 8 + shift;
+  }
+  return s;
+}
+
+TEST(Measures, CentreMomentsAndFrontOfALattice) {
+  const Functionals f = functionals_of(square(0), 6.0, 2.0, -64.0, 1.0);
+  EXPECT_DOUBLE_EQ(f.ratio, 3.0);
+  EXPECT_DOUBLE_EQ(f.cx, 3.5);
+  EXPECT_DOUBLE_EQ(f.cy, 3.5);
+  EXPECT_DOUBLE_EQ(f.sxx, 5.25);  // the variance of 0..7
+  EXPECT_DOUBLE_EQ(f.front, 0.0);  // 2 of 64 points lie below the lowest row's y: none
+  EXPECT_DOUBLE_EQ(f.energy, -1.0);
+  const Functionals g = functionals_of(square(0), 6.0, 2.0, -64.0, 2.0);  // a vessel scaled twice
+  EXPECT_DOUBLE_EQ(g.cx, 1.75);
+  EXPECT_DOUBLE_EQ(g.sxx, 5.25 / 4);
+}
+
+Trajectory shifted_by(double per_cycle, int cycles) {
+  Trajectory t;
+  for (int c = 0; c <= cycles; ++c) {
+    Sample s;
+    s.base_cycle = c;
+    s.time = c / 16.0;
+    const sim::State st = square(per_cycle * c);
+    s.f = functionals_of(st, 1.0 + per_cycle * c, 1.0, -64.0, 1.0);
+    s.x = st.x;
+    s.y = st.y;
+    t.samples.push_back(s);
+  }
+  return t;
+}
+
+TEST(Measures, ErrorsAndDivergenceTime) {
+  const Trajectory ref = shifted_by(0.0, 40);
+  const Trajectory run = shifted_by(0.01, 40);
+  const auto e = errors_against(run, ref, {12, 24, 36});
+  EXPECT_NEAR(e.at("ratio_12"), 0.12, 1e-12);
+  EXPECT_NEAR(e.at("ratio_max"), 0.36, 1e-12);
+  EXPECT_NEAR(e.at("centre_24"), 0.24, 1e-12);
+  EXPECT_NEAR(e.at("front_36"), 0.36, 1e-12);
+  // rms gap = sqrt(2) * 0.01 c passes 0.1 first at c = 8.
+  EXPECT_DOUBLE_EQ(e.at("divergence"), 8 / 16.0);
+  EXPECT_EQ(errors_against(ref, ref, {12}).at("divergence"), 40 / 16.0);  // never: the end of the run
+  Trajectory coarse = run;
+  coarse.samples.erase(coarse.samples.begin() + 12);  // a cycle not sampled has no measure
+  const auto c = errors_against(coarse, ref, {12, 24});
+  EXPECT_EQ(c.count("ratio_12"), 0u);
+  EXPECT_EQ(c.count("ratio_max"), 0u);
+  EXPECT_EQ(c.count("ratio_24"), 1u);
+}
+
+TEST(Pareto, KeepsPointsNoOtherBeatsInBothTimeAndError) {
+  const std::vector<double> t = {1, 2, 3, 4, 0.5, NAN};
+  const std::vector<double> e = {1e-2, 1e-3, 5e-3, 1e-5, 1e-1, 1e-9};
+  EXPECT_EQ(pareto_front(t, e), (std::vector<std::size_t>{4, 0, 1, 3}));
+}
+
+TEST(Overrides, ApplyInOrderAndAreChecked) {
+  const sim::Scene s = load_scene_with("problem1", {"time.dt=0.03125", "neighbours.metric=\"euclidean\"", "force.gravity=[0.0,-0.5]",
+                                                   "time.cycles=7"});
+  EXPECT_EQ(s.dt, 0.03125);
+  EXPECT_EQ(s.metric, sim::Metric::Euclidean);
+  EXPECT_EQ(s.gravity_y, -0.5);
+  EXPECT_EQ(s.cycles, 7);
+  EXPECT_EQ(s.file, sim::resolve_scene_path("problem1"));
+  EXPECT_THROW(load_scene_with("problem1", {"time.dt"}), InputError);
+  EXPECT_THROW(load_scene_with("problem1", {"time.dt=fast"}), InputError);
+  EXPECT_THROW(load_scene_with("problem1", {"time.speed=1"}), InputError);  // the scene reader's own check
+  EXPECT_THROW(load_scene_with("problem1", {"time.dt=-1"}), InputError);
+}
+
+TEST(ResultLine, RoundTripsAndSortsItsKeys) {
+  Result r;
+  r.text["label"] = "dt=\"1/16\"\\";
+  r.number["seconds"] = 0.1;
+  r.number["a"] = 1.0 / 3.0;
+  r.number["gap"] = NAN;
+  const std::string line = json_line(r);
+  EXPECT_EQ(line.substr(0, 5), "{\"a\":");
+  const Result back = parse_result_line(line.substr(0, line.size() - 1), {"f", 1, 0});
+  EXPECT_EQ(back.get("label"), r.get("label"));
+  EXPECT_EQ(back.num("a"), r.num("a"));
+  EXPECT_TRUE(std::isnan(back.num("gap")));
+  EXPECT_EQ(json_line(back), line);
+  EXPECT_EQ(without_timing(back).number.count("seconds"), 0u);
+  EXPECT_THROW(parse_result_line("{\"a\" 1}", {"f", 1, 0}), InputError);
+}
+
+}  // namespace
+}  // namespace maniac::accuracy
