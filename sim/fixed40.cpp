@@ -135,7 +135,11 @@ Key40 Fixed40Model::key(int i, std::int32_t site) const {
   // comes out negative, which the program sees with "jump if A >= 0". Such a
   // site is 64 or more away: farther than any candidate, so it ranks last.
   const Word l1 = arith::add(abs(dx, "|dx|"), abs(dy, "|dy|")).value;
-  if (l1 < 0) return {kWordMax, kWordMax, 0, 0, site};
+  // So is a sum within half a ranking quantum of the word's end, whose
+  // rounding below would leave the word (found by a last-bit perturbation:
+  // a lattice site at exactly 64 wraps, one bit nearer does not).
+  const Word half = length_places_ > 0 ? Word{1} << (length_places_ - 1) : 0;
+  if (l1 < 0 || l1 > kWordMax - half) return {kWordMax, kWordMax, 0, 0, site};
   // The tie rule's keys; the program needs them only on an equal |dx| + |dy|.
   // r^2 <= (|dx| + |dy|)^2 < 2^12: it fits.
   const Word r2 = add(mul_high(dx, dx, "dx^2"), mul_high(dy, dy, "dy^2"), "r^2 of a candidate");

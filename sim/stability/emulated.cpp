@@ -47,6 +47,7 @@ EmulatedRun run_neighbour_program(const Scene& scene, const EmulatedOptions& o) 
   EmulatedRun out;
   out.stop = m.run({o.max_orders, 0});
   out.stop_text = describe_stop(m, out.stop);
+  while (!out.stop_text.empty() && (out.stop_text.back() == '\n' || out.stop_text.back() == ' ')) out.stop_text.pop_back();
   out.stop_cycle = static_cast<int>(m.memory[program.symbol("cyc")]);
   const int ipt = static_cast<int>(m.memory[program.symbol("ipt")]);
   const std::uint32_t second_kick = program.slot("p2_v"), sums = program.slot("p2_end");

@@ -108,6 +108,11 @@ Ensemble sensitivity(const Scene& scene_in, int members, int cycles, int threads
     e.spread.push_back(hi - lo);
   }
   e.t.resize(e.separation.size());
+  for (std::size_t k = 1; k < traces.size(); ++k) {
+    const State& a = ref.states.back();
+    const State& b = traces[k].states.back();
+    if (traces[k].states.size() == ref.states.size() && a.x == b.x && a.y == b.y && a.vx == b.vx && a.vy == b.vy) ++e.vanished;
+  }
   // The exponential phase: from well above the first perturbation's size to
   // well below the spacing, where the separation saturates.
   e.lyapunov = fit_growth(e.t, e.separation, 1e-12, 1e-3);
@@ -138,7 +143,15 @@ Asymmetry asymmetry(const Scene& scene_in, const std::string& label, int cycles)
     a.t.push_back(c * scene.dt);
     a.largest.push_back(worst);
   }
-  a.growth = fit_growth(a.t, a.largest, 1e-12, 1e-3);
+  // From ten times the first asymmetry the run shows (the 40-bit floor or a
+  // last place of double) to well below the spacing.
+  double first = 0;
+  for (double v : a.largest)
+    if (v > 0) {
+      first = v;
+      break;
+    }
+  if (first > 0) a.growth = fit_growth(a.t, a.largest, 10 * first, 1e-3);
   return a;
 }
 

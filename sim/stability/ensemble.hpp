@@ -34,6 +34,7 @@ struct Ensemble {
   std::vector<double> separation;  // per cycle: the median over members of the largest position difference
   std::vector<double> spread;      // per cycle: (max - min) of E1/E2 over the members and the unperturbed run
   std::vector<std::string> stops;  // members that stopped early
+  int vanished = 0;  // members the rounding brought back onto the unperturbed run (separation 0 at the end)
   Growth lyapunov;
   double at(const std::vector<double>& v, int cycle) const {
     return cycle < static_cast<int>(v.size()) ? v[static_cast<std::size_t>(cycle)] : NAN;

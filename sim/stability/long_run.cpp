@@ -52,14 +52,35 @@ bool finite(const State& s) {
   return true;
 }
 
-void force_sum(const Geometry& g, const PairLaw& law, ListForceKernel kernel, State s, const SiteLists& lists, double out[2]) {
-  kernel(g, law, s, lists, 0, static_cast<int>(s.size()));
-  out[0] = out[1] = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    out[0] += s.fx[i];
-    out[1] += s.fy[i];
+// The pair potential and the summed force of a state under given lists, for
+// the scene's force variant (the symmetrised ones act on their pair lists).
+struct Lists {
+  const Scene& scene;
+  const Geometry& g;
+  PairLaw law;
+  ListForceKernel one_sided;
+  PairForceKernel pairs;
+  double energy(const State& s, const SiteLists& chosen) const {
+    if (scene.variant == ForceVariant::OneSided) return potential_energy(g, law, s, chosen);
+    Interactions in;
+    build_symmetric(g, s, chosen, scene.variant, in);
+    return potential_energy(g, law, s, in);
   }
-}
+  void force(State s, const SiteLists& chosen, double out[2]) const {
+    if (scene.variant == ForceVariant::OneSided) {
+      one_sided(g, law, s, chosen, 0, static_cast<int>(s.size()));
+    } else {
+      Interactions in;
+      build_symmetric(g, s, chosen, scene.variant, in);
+      pairs(g, law, s, in, 0, static_cast<int>(s.size()));
+    }
+    out[0] = out[1] = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      out[0] += s.fx[i];
+      out[1] += s.fy[i];
+    }
+  }
+};
 
 }  // namespace
 
@@ -68,7 +89,7 @@ Drift long_run(const Scene& scene_in, int cycles, int sample) {
   scene.record = {Diagnostic::Energy, Diagnostic::Momentum};
   const Geometry g = make_geometry(scene);
   const PairLaw law{scene.a, scene.alpha};
-  const ListForceKernel kernel = select_list_kernel(g, law);
+  const Lists lists{scene, g, law, select_list_kernel(g, law), select_pair_kernel(g, law)};
   std::unique_ptr<Stepper> run;
   if (scene.precision == Precision::Fixed40)
     run = std::make_unique<Fixed40Stepper>(scene);
@@ -104,10 +125,10 @@ Drift long_run(const Scene& scene_in, int cycles, int sample) {
     const Record r = run->record();
     const SiteLists& after = run->chosen();
     if (after.sites != before.sites) {
-      const double jump = potential_energy(g, law, s, after) - potential_energy(g, law, s, before);
+      const double jump = lists.energy(s, after) - lists.energy(s, before);
       double f_old[2], f_new[2];
-      force_sum(g, law, kernel, s, before, f_old);
-      force_sum(g, law, kernel, s, after, f_new);
+      lists.force(s, before, f_old);
+      lists.force(s, after, f_new);
       for (int k = 0; k < 2; ++k) d.momentum_switching[k] += scene.dt * (f_new[k] - f_old[k]);
       d.switching += jump;
       d.switching_abs += std::fabs(jump);
@@ -144,17 +165,25 @@ EmulatedLongRun emulated_long_run(const Scene& scene_in, int cycles, int dump_ev
   out.cycles_printed = static_cast<int>(run.e1.size());
   out.dumps = static_cast<int>(run.dump_x.size());
 
+  if (!run.halted()) {
+    out.machine_cycle = run.stop_cycle;
+    out.machine_point = run.stop_point;
+  }
   Fixed40Model model(scene);
+  const auto step = [&] {
+    try {
+      model.step();
+      return true;
+    } catch (const Overflow40& e) {
+      out.model_stop = e.what();
+      out.model_cycle = e.cycle;
+      out.model_point = e.point;
+      return false;
+    }
+  };
   int dump = 0;
   for (int c = 0; c < out.cycles_printed; ++c) {
-    if (c > 0) {
-      try {
-        model.step();
-      } catch (const std::exception& e) {
-        out.model_stop = e.what();
-        break;
-      }
-    }
+    if (c > 0 && !step()) break;
     if (run.e1[static_cast<std::size_t>(c)] != model.e1_word() || run.e2[static_cast<std::size_t>(c)] != model.e2_word())
       ++out.e_differing;
     // Dumps come every dump_every cycles from cycle dump_every on, and once more at the end.
@@ -169,6 +198,8 @@ EmulatedLongRun emulated_long_run(const Scene& scene_in, int cycles, int dump_ev
       ++dump;
     }
   }
+  // The machine stopped in the cycle after its last printed one: the model's run into it.
+  if (!run.halted() && out.model_stop.empty() && out.cycles_printed < cycles + 1) step();
   return out;
 }
 

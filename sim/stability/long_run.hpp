@@ -48,6 +48,8 @@ struct EmulatedLongRun {
   int e_differing = 0;          // cycles whose printed E1 or E2 differs from the model's
   int dumps = 0, dump_words_differing = 0;
   std::string machine_stop, model_stop;
+  int machine_cycle = -1, machine_point = -1;  // where the machine stopped, when it did not halt
+  int model_cycle = -1, model_point = -1;      // the model's overflow, when it had one
   std::uint64_t orders = 0;
   double machine_seconds = 0;   // machine time (the profile's clock)
 };

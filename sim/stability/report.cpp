@@ -68,37 +68,52 @@ std::string long_runs_section(const Options& o, StabilityReport& rep, int emulat
                       fmt::format("{}, {}", sci(d.momentum_switching[0]), sci(d.momentum_switching[1]))});
   md += t.markdown() + "\n";
 
-  // The dt split: the same physical time at three steps.
-  const double window = o.quick ? 12.5 : 62.5;
+  // The dt split: the same physical time at three steps, for the 1953
+  // one-sided forces and for the symmetrised variant (forces the gradient of
+  // the pair potential while the lists hold).
+  // Short enough that the runs at the three steps are still the same flow
+  // (separations grow about e^(2t), see Sensitivity).
+  const double window = 3.0;
   const std::vector<double> dts = {1.0 / 16, 1.0 / 32, 1.0 / 64};
-  std::vector<Drift> split(dts.size());
-  run_jobs(o.threads, static_cast<int>(dts.size()), [&](int k) {
+  const std::vector<ForceVariant> variants = {ForceVariant::OneSided, ForceVariant::Either};
+  std::vector<Drift> split(dts.size() * variants.size());
+  run_jobs(o.threads, static_cast<int>(split.size()), [&](int k) {
     Scene s = p1;
-    s.dt = dts[static_cast<std::size_t>(k)];
+    s.variant = variants[static_cast<std::size_t>(k) / dts.size()];
+    s.dt = dts[static_cast<std::size_t>(k) % dts.size()];
     split[static_cast<std::size_t>(k)] = long_run(s, static_cast<int>(std::lround(window / s.dt)), 0);
   });
-  md += fmt::format("The same split per unit time, double precision, to t = {} at three steps: the switching part does not "
-                    "shrink with dt; the rest is what the step size controls.\n\n", window);
-  Table ts{{"dt", "cycles", "stopped", "switching / time", "rest / time", "abs rest / time", "abs rest / time against the next dt"}, {}};
+  md += fmt::format("The same split per unit time, double precision, to t = {} at three steps, with the 1953 one-sided forces and "
+                    "with the symmetrised `either` variant (a pair acts if either has the other among its eight; then the force is "
+                    "the gradient of the pair potential while the lists hold, so the rest is the integrator's). The last column is "
+                    "the abs rest per unit time over that of the next smaller dt: 4 for a second-order error, 1 for a part the step "
+                    "does not control.\n\n", window);
+  Table ts{{"forces", "dt", "cycles", "stopped", "switching / time", "rest / time", "abs switching / time", "abs rest / time",
+            "abs rest / time against the next dt"},
+           {}};
   const auto abs_rate = [&](std::size_t k) { return split[k].rest_abs / (split[k].cycles_run * split[k].dt); };
   for (std::size_t k = 0; k < split.size(); ++k) {
     const Drift& d = split[k];
     const double T = d.cycles_run * d.dt;
-    ts.rows.push_back({dt_name(d.dt), std::to_string(d.cycles_run), d.stopped.empty() ? "no" : d.stopped, sci(d.switching / T),
-                       sci(d.rest / T), sci(abs_rate(k)), k + 1 < split.size() ? fix(abs_rate(k) / abs_rate(k + 1), 2) : "-"});
+    const bool last = k % dts.size() == dts.size() - 1;
+    ts.rows.push_back({k < dts.size() ? "one-sided" : "either", dt_name(d.dt), std::to_string(d.cycles_run), d.stopped.empty() ? "no" : d.stopped,
+                       sci(d.switching / T), sci(d.rest / T), sci(d.switching_abs / T), sci(abs_rate(k)),
+                       last ? "-" : fix(abs_rate(k) / abs_rate(k + 1), 2)});
   }
   md += ts.markdown() + "\n";
 
   if (emulated_cycles > 0) {
     const EmulatedLongRun e = emulated_long_run(p1, emulated_cycles, std::max(1, emulated_cycles / 10));
-    md += fmt::format("On the emulated machine (`maniac` profile): {} cycles asked, {} printed; the machine: {}; E1, E2 differing from "
-                      "the native 40-bit model in {} cycles; {} position dumps, {} words differing; {:.3g} orders, {:.0f} h of machine "
-                      "time. {}\n\n",
-                      e.cycles_asked, e.cycles_printed, e.machine_stop, e.e_differing, e.dumps, e.dump_words_differing,
+    md += fmt::format("On the emulated machine (`maniac` profile): {} cycles asked, {} printed (cycle 0 included); the machine: {} "
+                      "(its cycle {}, point {}); the native 40-bit model: {}; E1, E2 differing from the model in {} cycles; {} position "
+                      "dumps, {} words differing; {:.3g} orders, {:.1f} h of machine time. {}\n\n",
+                      e.cycles_asked, e.cycles_printed, e.machine_stop, e.machine_cycle, e.machine_point,
+                      e.model_stop.empty() ? "no overflow" : e.model_stop, e.e_differing, e.dumps, e.dump_words_differing,
                       static_cast<double>(e.orders), e.machine_seconds / 3600,
                       e.e_differing == 0 && e.dump_words_differing == 0 ? "Word for word the model's run, so its drift is the row above."
                                                                         : "The emulated run is NOT the model's.");
-    if (e.e_differing != 0 || e.dump_words_differing != 0) rep.failures.push_back("long run: the emulator differs from the 40-bit model");
+    if (e.e_differing != 0 || e.dump_words_differing != 0 || e.machine_cycle != e.model_cycle || e.machine_point != e.model_point)
+      rep.failures.push_back("long run: the emulator differs from the 40-bit model");
   }
   report::LinePlot p{"Problem 1, double, dt = 1/16: energy change", "t", "E(t) - E(0)", {}};
   p.series.push_back(series("total", runs[0].t, runs[0].energy_change, 0));
@@ -113,20 +128,30 @@ std::string long_runs_section(const Options& o, StabilityReport& rep, int emulat
 std::string time_step_section(const Options& o, StabilityReport&) {
   const Scene lattice = scene_named("stress-lattice");
   const SoundSpeed c = calibrate_sound_speed(lattice, 0.01, 1.0 / 64);
-  const LatticeThreshold th = lattice_threshold(lattice, 0.01, o.quick ? 300 : 2000, o.quick ? 5 : 9);
+  Scene manhattan = lattice;
+  manhattan.metric = Metric::Manhattan;
+  const SoundSpeed cm = calibrate_sound_speed(manhattan, 0.01, 1.0 / 64);
+  const LatticeThreshold th = lattice_threshold(lattice, 1e-4, o.quick ? 40 : 200, o.quick ? 6 : 12);
   std::string md = "### Time step\n\n";
-  md += fmt::format("Sound speed: a standing wave (amplitude {}, wavelength {}) on the periodic lattice (`stress-lattice`, Euclidean "
-                    "ranking), dt = {}: first zero of the mode at t = {:.4f}, so c = omega / k = {:.4f} spacings per unit time "
-                    "(the estimate sqrt(8 a / 4 m) = {:.4f}).\n\n",
-                    c.amplitude, c.wavelength, dt_name(c.dt), c.quarter_period, c.c, c.c_estimate);
-  md += fmt::format("Leapfrog threshold on the same lattice with noise of {} spacing in every coordinate, held {} cycles (a point half a "
-                    "spacing off its site is a blow-up): stable at dt = {:.4f}, blown up at dt = {:.4f}: Courant number C = c dt / h "
-                    "between {:.3f} and {:.3f}.\n\n",
-                    th.noise, th.cycles, th.stable_dt, th.unstable_dt, c.c * th.stable_dt, c.c * th.unstable_dt);
+  md += fmt::format("Sound speed: a standing longitudinal wave (amplitude {}, wavelength {}) on the periodic lattice "
+                    "(`stress-lattice`, Euclidean ranking), dt = {}: first zero of the mode at t = {:.4f}, so c = omega / k = "
+                    "{:.4f} spacings per unit time (the estimate sqrt(8 a / 4 m) in docs/method.md is {:.4f}). The same wave with the "
+                    "1953 ranking (|dx| + |dy|) first crosses zero at t = {:.4f}: the deformation switches the diagonal and the "
+                    "axial neighbours at once, and there is no wave to time.\n\n",
+                    c.amplitude, c.wavelength, dt_name(c.dt), c.quarter_period, c.c, c.c_estimate, cm.quarter_period);
+  md += fmt::format("Leapfrog threshold: the shortest longitudinal standing wave (rows alternately +-{} along y, the lattice's "
+                    "highest frequency), held {} cycles, unstable once its amplitude passes 10 times the start: stable at dt = "
+                    "{:.4f}, unstable at dt = {:.4f}: Courant number C = c dt / h between {:.3f} and {:.3f}.\n\n",
+                    th.amplitude, th.cycles, th.stable_dt, th.unstable_dt, c.c * th.stable_dt, c.c * th.unstable_dt);
+  const double g16 = noise_growth(lattice, 1e-8, 1.0 / 16, 12.0), g64 = noise_growth(lattice, 1e-8, 1.0 / 64, 12.0);
+  md += fmt::format("Below that threshold the lattice is still not stable: random displacements of 1e-8 grow at {:.3f} per unit "
+                    "time with dt = 1/16 and {:.3f} with dt = 1/64 (fitted while the largest lies between 1e-7 and 0.1): a "
+                    "physical instability (a lattice held only by repulsion has no shear stiffness to spare), not the step's.\n\n",
+                    g16, g64);
   const Scene p1 = scene_named("problem1");
   std::vector<double> dts;
-  for (double m : {1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0}) dts.push_back(m / 16);
-  if (o.quick) dts = {1.0 / 16, 0.25, 1.0};
+  for (double m : {1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 20.0, 24.0, 32.0}) dts.push_back(m / 16);
+  if (o.quick) dts = {1.0 / 16, 0.25, 1.0, 1.5};
   const auto rows = step_sweep(p1, dts, 6.25, o.threads);
   md += "Problem 1 to t = 6.25 (the report's 100 cycles at dt = 1/16) at larger steps; the energy error is measured against the "
         "kinetic energy the gas has gained by then.\n\n";
@@ -174,7 +199,7 @@ std::string sensitivity_section(const Options& o, StabilityReport& rep) {
                                "and 1e-3.\n\n",
                                members, cycles);
   Table t{{"precision", "growth rate (per unit time)", "fit window t", "separation at 36 / 100", "E1/E2 at 36", "spread at 36",
-           "E1/E2 at 100", "spread at 100", "largest relative spread, cycles 1-36", "members stopped"},
+           "E1/E2 at 100", "spread at 100", "largest relative spread, cycles 1-36", "members stopped", "members rounded back onto the unperturbed run"},
           {}};
   for (const Ensemble& e : es) {
     double worst = 0;
@@ -183,7 +208,7 @@ std::string sensitivity_section(const Options& o, StabilityReport& rep) {
     t.rows.push_back({e.precision, fix(e.lyapunov.rate, 3), fmt::format("{:.2f} - {:.2f}", e.lyapunov.from, e.lyapunov.to),
                       fmt::format("{} / {}", sci(e.at(e.separation, 36)), sci(e.at(e.separation, 100))), fix(e.at(e.ratio, 36), 6),
                       sci(e.at(e.spread, 36)), fix(e.at(e.ratio, 100), 6), sci(e.at(e.spread, 100)), sci(worst),
-                      std::to_string(e.stops.size())});
+                      std::to_string(e.stops.size()), std::to_string(e.vanished)});
   }
   md += t.markdown() + "\n";
   report::LinePlot p{"Problem 1: separation of runs one last place apart", "t", "log10 separation (spacings)", {}};
@@ -198,9 +223,14 @@ std::string symmetry_section(const Options& o, StabilityReport& rep) {
   const int cycles = o.quick ? 100 : 300;
   std::vector<Scene> scenes(3, p1);
   scenes[1].precision = Precision::Fixed40;
+  // The perturbed point: the left end of the surface row (x = -7.5). At the
+  // apex (x = -0.5) one last place is below the rounding of the differences
+  // the forces see and is rounded away.
   const Lattice lat = make_lattice(p1);
-  scenes[2].shifts.push_back({0, last_place(p1, lat.state.x[0]), 0.0, 0.0, 0.0, 0});
-  const std::vector<std::string> labels = {"double", "40-bit", "double, point 0 moved one last place"};
+  std::size_t edge = 0;
+  while (edge < lat.row.size() && !(lat.row[edge] == 0 && lat.column[edge] == 0)) ++edge;
+  scenes[2].shifts.push_back({static_cast<int>(edge), last_place(p1, lat.state.x[edge]), 0.0, 0.0, 0.0, 0});
+  const std::vector<std::string> labels = {"double", "40-bit", fmt::format("double, point {} moved one last place in x", edge)};
   std::vector<Asymmetry> as(3);
   run_jobs(o.threads, 3, [&](int k) { as[static_cast<std::size_t>(k)] = asymmetry(scenes[static_cast<std::size_t>(k)], labels[static_cast<std::size_t>(k)], cycles); });
   std::string md = fmt::format("### Symmetry\n\nProblem 1 (prominence centred on the axis), {} cycles: the largest mirror "
@@ -222,7 +252,7 @@ std::string symmetry_section(const Options& o, StabilityReport& rep) {
 
 std::string stale_section(const Options& o, StabilityReport&) {
   const Scene p1 = scene_named("problem1");
-  const double time = o.quick ? 12.5 : 62.5;
+  const double time = o.quick ? 12.5 : 25.0;
   const std::vector<double> dts = o.quick ? std::vector<double>{1.0 / 16} : std::vector<double>{1.0 / 8, 1.0 / 16, 1.0 / 32, 1.0 / 64};
   const auto rows = stale_candidates(p1, dts, time, o.threads);
   std::string md = fmt::format("### Stale candidates\n\nProblem 1 to t = {}, the 1953 rule (candidates never re-chosen) against "

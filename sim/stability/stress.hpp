@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <functional>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -27,16 +29,27 @@ struct Table {
   std::string markdown() const;
 };
 
-// Runs job(k) for k in [0, n) on up to `threads` threads.
+// Runs job(k) for k in [0, n) on up to `threads` threads; the first
+// exception a job throws is thrown again once every thread has stopped.
 inline void run_jobs(int threads, int n, const std::function<void(int)>& job) {
   std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex lock;
   auto worker = [&] {
-    for (int k = next++; k < n; k = next++) job(k);
+    for (int k = next++; k < n; k = next++) {
+      try {
+        job(k);
+      } catch (...) {
+        const std::lock_guard<std::mutex> hold(lock);
+        if (!failure) failure = std::current_exception();
+      }
+    }
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < std::min(threads, n); ++t) pool.emplace_back(worker);
   worker();
   for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
 }
 
 // A scene from sim/scenes by name (MANIAC_HOME), or a path.

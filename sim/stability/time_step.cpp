@@ -8,6 +8,7 @@
 
 #include "sim/plan.hpp"
 #include "sim/simulation.hpp"
+#include "sim/stability/ensemble.hpp"
 #include "sim/stability/stress.hpp"
 
 namespace maniac::sim::stability {
@@ -64,9 +65,58 @@ SoundSpeed calibrate_sound_speed(const Scene& lattice_scene, double amplitude, d
   return out;
 }
 
-LatticeThreshold lattice_threshold(const Scene& lattice_scene, double noise, int cycles, int bisections) {
+LatticeThreshold lattice_threshold(const Scene& lattice_scene, double amplitude, int cycles, int bisections) {
   Scene s = lattice_scene;
   s.record.clear();
+  const Lattice lat = make_lattice(s);
+  s.shifts.clear();
+  for (std::size_t i = 0; i < lat.state.size(); ++i)
+    s.shifts.push_back({static_cast<int>(i), 0.0, lat.row[i] % 2 == 0 ? amplitude : -amplitude, 0.0, 0.0, 0});
+  LatticeThreshold out;
+  out.amplitude = amplitude;
+  out.cycles = cycles;
+  const auto growth = [&](double dt) {
+    s.dt = dt;
+    NeighbourPlan plan(s);
+    const Geometry& g = plan.run().geometry;
+    double worst = 0;
+    for (int c = 0; c < cycles; ++c) {
+      plan.step();
+      const State& st = plan.run().state;
+      double sum = 0;
+      for (std::size_t i = 0; i < st.size(); ++i)
+        sum += displacement(g, st.y[i], lat.state.y[i], false) * (lat.row[i] % 2 == 0 ? 1.0 : -1.0);
+      const double a = std::fabs(sum / static_cast<double>(st.size())) / amplitude;
+      if (!(a < 1e6)) return kInf;
+      worst = std::max(worst, a);
+    }
+    return worst;
+  };
+  const auto unstable = [](double g) { return !(g < 10); };
+  double lo = 0.5, hi = 1.5;
+  out.tried.push_back({lo, growth(lo)});
+  out.tried.push_back({hi, growth(hi)});
+  if (unstable(out.tried[0].second) || !unstable(out.tried[1].second)) {
+    out.stable_dt = NAN;
+    out.unstable_dt = NAN;
+    return out;
+  }
+  for (int b = 0; b < bisections; ++b) {
+    const double mid = 0.5 * (lo + hi);
+    const double g = growth(mid);
+    out.tried.push_back({mid, g});
+    (unstable(g) ? hi : lo) = mid;
+  }
+  out.stable_dt = lo;
+  out.unstable_dt = hi;
+  std::sort(out.tried.begin(), out.tried.end());
+  return out;
+}
+
+double noise_growth(const Scene& lattice_scene, double noise, double dt, double time) {
+  Scene s = lattice_scene;
+  s.record.clear();
+  s.dt = dt;
   const Lattice lat = make_lattice(s);
   std::mt19937_64 rng(20261213);
   std::uniform_real_distribution<double> u(-noise, noise);
@@ -75,43 +125,20 @@ LatticeThreshold lattice_threshold(const Scene& lattice_scene, double noise, int
     const double dx = u(rng), dy = u(rng);
     s.shifts.push_back({static_cast<int>(i), dx, dy, 0.0, 0.0, 0});
   }
-  LatticeThreshold out;
-  out.noise = noise;
-  out.cycles = cycles;
-  const auto largest = [&](double dt) {
-    s.dt = dt;
-    NeighbourPlan plan(s);
-    const Geometry& g = plan.run().geometry;
-    double worst = 0;
-    for (int c = 0; c < cycles; ++c) {
-      plan.step();
-      const State& st = plan.run().state;
-      for (std::size_t i = 0; i < st.size(); ++i) {
-        const double d = std::hypot(displacement(g, st.x[i], lat.state.x[i], true), displacement(g, st.y[i], lat.state.y[i], false));
-        if (!(d < 0.5 * s.spacing)) return kInf;
-        worst = std::max(worst, d);
-      }
-    }
-    return worst;
-  };
-  double lo = 1.0 / 16, hi = 1.0;
-  out.tried.push_back({lo, largest(lo)});
-  out.tried.push_back({hi, largest(hi)});
-  if (out.tried[0].second == kInf || out.tried[1].second != kInf) {
-    out.stable_dt = out.tried[0].second == kInf ? 0 : hi;
-    out.unstable_dt = out.tried[0].second == kInf ? lo : NAN;
-    return out;
+  NeighbourPlan plan(s);
+  const Geometry& g = plan.run().geometry;
+  std::vector<double> t, worst;
+  const int cycles = static_cast<int>(std::lround(time / dt));
+  for (int c = 1; c <= cycles; ++c) {
+    plan.step();
+    const State& st = plan.run().state;
+    double w = 0;
+    for (std::size_t i = 0; i < st.size(); ++i)
+      w = std::max(w, std::hypot(displacement(g, st.x[i], lat.state.x[i], true), displacement(g, st.y[i], lat.state.y[i], false)));
+    t.push_back(c * dt);
+    worst.push_back(w);
   }
-  for (int b = 0; b < bisections; ++b) {
-    const double mid = 0.5 * (lo + hi);
-    const double w = largest(mid);
-    out.tried.push_back({mid, w});
-    (w == kInf ? hi : lo) = mid;
-  }
-  out.stable_dt = lo;
-  out.unstable_dt = hi;
-  std::sort(out.tried.begin(), out.tried.end());
-  return out;
+  return fit_growth(t, worst, 10 * noise, 0.1).rate;
 }
 
 std::vector<StepRow> step_sweep(const Scene& scene, const std::vector<double>& dts, double time, int threads) {

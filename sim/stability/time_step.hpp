@@ -21,14 +21,22 @@ struct SoundSpeed {
 // height) on the periodic lattice scene; the metric is the scene's.
 SoundSpeed calibrate_sound_speed(const Scene& lattice, double amplitude, double dt);
 
+// The leapfrog's own threshold: the shortest longitudinal standing wave of
+// the lattice (rows alternately moved +A and -A along y), its highest
+// frequency; above the threshold its amplitude grows without bound.
 struct LatticeThreshold {
-  double noise = 0;     // initial displacements, uniform in [-noise, noise]
+  double amplitude = 0;
   int cycles = 0;       // how long a dt must hold
   double stable_dt = 0, unstable_dt = 0;  // the bracket after bisection
-  std::vector<std::pair<double, double>> tried;  // dt, largest displacement reached (inf: blew up)
+  std::vector<std::pair<double, double>> tried;  // dt, the mode's largest amplitude / A
 };
-// Blow-up: a point more than half a spacing from its lattice site.
-LatticeThreshold lattice_threshold(const Scene& lattice, double noise, int cycles, int bisections);
+// Unstable: the amplitude passed 10 A (or left the numbers).
+LatticeThreshold lattice_threshold(const Scene& lattice, double amplitude, int cycles, int bisections);
+
+// Random noise on the lattice: how fast the largest displacement grows
+// (per unit time) at a given dt. A lattice held only by repulsion is
+// unstable to shear, so this rate is physical and does not depend on dt.
+double noise_growth(const Scene& lattice, double noise, double dt, double time);
 
 struct StepRow {
   double dt = 0;

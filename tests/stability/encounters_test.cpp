@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/stability/encounters.hpp"
+#include "sim/stability/long_run.hpp"
 #include "support.hpp"
 
 namespace maniac::sim::stability {
@@ -25,6 +26,17 @@ void expect_detected(const std::string& name) {
 TEST(CloseEncounter, TwoPointsDrivenTogetherOverflowAtTheSameCycleAndPoint) { expect_detected("stress-coincident"); }
 
 TEST(CloseEncounter, APointDrivenIntoAWallOverflowsAtTheSameCycleAndPoint) { expect_detected("stress-wall"); }
+
+// Problem 1 itself, run on in 40 bits: the 1953 rule lets two points come
+// within a / 64 of each other, and both 40-bit machines must stop there alike.
+TEST(CloseEncounter, Problem1RunOnStopsAtTheSameCycleAndPointOnBothMachines) {
+  const EmulatedLongRun e = emulated_long_run(scene("problem1"), 400, 100);
+  ASSERT_GT(e.model_cycle, 100) << e.model_stop;
+  EXPECT_EQ(e.machine_cycle, e.model_cycle) << e.machine_stop;
+  EXPECT_EQ(e.machine_point, e.model_point) << e.machine_stop;
+  EXPECT_EQ(e.e_differing, 0);
+  EXPECT_EQ(e.dump_words_differing, 0);
+}
 
 }  // namespace
 }  // namespace maniac::sim::stability

@@ -35,13 +35,27 @@ TEST(Symmetry, Fixed40AsymmetryIsBoundedOverTheReportsCycles) {
   EXPECT_LT(a.largest[100], 1e-4);
 }
 
-TEST(Symmetry, OneLastPlaceOffTheAxisGrows) {
+// Point `i` of problem 1 moved by one last place in x, for `cycles` cycles.
+Asymmetry nudged(int i, int cycles) {
   Scene s = scene("problem1");
   const Lattice lat = make_lattice(s);
-  s.shifts.push_back({0, last_place(s, lat.state.x[0]), 0.0, 0.0, 0.0, 0});
-  const Asymmetry a = asymmetry(s, "perturbed", 100);
+  s.shifts.push_back({i, last_place(s, lat.state.x[static_cast<std::size_t>(i)]), 0.0, 0.0, 0.0, 0});
+  return asymmetry(s, "nudged", cycles);
+}
+
+TEST(Symmetry, OneLastPlaceAtTheSideWallGrows) {
+  const Asymmetry a = nudged(16, 100);  // the left end of the surface row, x = -7.5
   EXPECT_GT(a.largest[0], 0.0);
-  EXPECT_GT(a.largest[100], 100 * a.largest[0]);
+  EXPECT_GT(a.largest[100], 10 * a.largest[0]);
+}
+
+TEST(Symmetry, OneLastPlaceAtTheApexIsRoundedAway) {
+  // At x = -0.5 a last place (2^-54) is below the rounding of the
+  // differences x_j - x_i near 1, so no force sees it, and the first drift
+  // rounds it off: the run is mirror-exact again.
+  const Asymmetry a = nudged(0, 20);
+  EXPECT_GT(a.largest[0], 0.0);
+  EXPECT_EQ(a.largest[20], 0.0);
 }
 
 }  // namespace

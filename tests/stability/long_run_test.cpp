@@ -18,22 +18,27 @@ TEST(LongRun, SwitchingAndRestAddUpToTheEnergyChange) {
   EXPECT_NEAR(d.switching + d.rest, d.energy_end - d.energy0, 1e-9 * std::fabs(d.energy0));
 }
 
-TEST(LongRun, TheRestShrinksWithDtTheSwitchingDoesNot) {
-  // The same time at dt = 1/16 and 1/32: the step controls the rest (second
-  // order: a factor near 4), not the switching jumps.
+TEST(LongRun, TheOneSidedRestIsNotTheStepsError) {
+  // The same time at dt = 1/16 and 1/32. A second-order integration error
+  // would shrink by 4; the rest of the 1953 one-sided forces barely moves:
+  // it is the work of forces that are not equal and opposite.
   Scene s = scene("problem1");
-  const Drift coarse = long_run(s, 100, 0);
+  const Drift coarse = long_run(s, 48, 0);
   s.dt /= 2;
-  const Drift fine = long_run(s, 200, 0);
-  EXPECT_GT(coarse.rest_abs / fine.rest_abs, 2.5);
-  EXPECT_GT(std::fabs(fine.switching_abs), 0.5 * std::fabs(coarse.switching_abs));
+  const Drift fine = long_run(s, 96, 0);
+  ASSERT_EQ(fine.cycles_run, 96);
+  EXPECT_LT(coarse.rest_abs / fine.rest_abs, 2.0);
+  EXPECT_GT(coarse.rest_abs / fine.rest_abs, 0.5);
 }
 
-TEST(LongRun, EnergyDriftStaysBoundedOverTwoThousandCycles) {
+TEST(LongRun, TheOneSidedForcesHeatTheGasWithoutBound) {
+  // The property checked is the drift's size: over 2,000 cycles it is not
+  // bounded by anything like the starting energy, and most of it is the rest,
+  // not the switching.
   const Drift d = long_run(scene("problem1"), 2000, 0);
   ASSERT_EQ(d.cycles_run, 2000) << d.stopped;
-  // Bounded: the drift is a small part of the energy the gas moves around.
-  EXPECT_LT(std::fabs(d.energy_end - d.energy0), 0.05 * std::fabs(d.energy0));
+  EXPECT_GT(d.energy_end - d.energy0, 100 * std::fabs(d.energy0));
+  EXPECT_GT(d.rest, d.switching);
 }
 
 TEST(LongRun, TheFixed40ModelRunsTheSameSplit) {
@@ -50,6 +55,7 @@ TEST(LongRun, TheEmulatedRunIsTheModelsWordForWord) {
   EXPECT_EQ(e.dumps, 3);
   EXPECT_EQ(e.e_differing, 0);
   EXPECT_EQ(e.dump_words_differing, 0);
+  EXPECT_EQ(e.machine_cycle, -1);  // it halted
 }
 
 }  // namespace

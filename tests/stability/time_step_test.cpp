@@ -1,7 +1,9 @@
-// The time step: the calibrated sound speed and the leapfrog's threshold.
+// The time step: the calibrated sound speed, the leapfrog's threshold, and
+// the lattice's own (physical) instability below it.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "sim/stability/time_step.hpp"
 #include "support.hpp"
@@ -11,21 +13,34 @@ namespace {
 
 using testing::scene;
 
-TEST(TimeStep, SoundSpeedIsTheIsothermalOne) {
-  // alpha = 1 makes the gas isothermal (P proportional to rho), so c^2 = P0 / rho0 = 2:
-  // the standing wave must give it, less the lattice's small dispersion.
-  const SoundSpeed c = calibrate_sound_speed(scene("stress-lattice"), 0.01, 1.0 / 64);
+// With the Euclidean ranking a lattice point's eight are its 4 axial and 4
+// diagonal neighbours. For a/r forces (potential -a ln r) a bond of length r
+// is stiff a / r^2 along itself and -a / r^2 across (the repulsion's tension),
+// so for a wave along y the diagonal bonds cancel and only the two axial ones
+// count: omega = 2 sqrt(a / m) sin(k h / 2) / h, c = sqrt(a / m) in the long-wave limit.
+TEST(TimeStep, SoundSpeedIsTheLatticesLongitudinalOne) {
+  const Scene s = scene("stress-lattice");
+  const SoundSpeed c = calibrate_sound_speed(s, 0.01, 1.0 / 64);
   ASSERT_GT(c.quarter_period, 0);
-  EXPECT_NEAR(c.c, std::sqrt(2.0), 0.05 * std::sqrt(2.0));
+  const double kh = 2 * std::numbers::pi / c.wavelength;
+  EXPECT_NEAR(c.c, std::sqrt(s.a / s.mass) * std::sin(kh / 2) / (kh / 2), 2e-3);
 }
 
-TEST(TimeStep, TheLatticeHoldsAtTheReportsStepAndBlowsUpBeyondTheThreshold) {
-  const LatticeThreshold t = lattice_threshold(scene("stress-lattice"), 0.01, 200, 4);
-  EXPECT_GE(t.stable_dt, 1.0 / 16);  // dt = 1/16 holds
+// The highest frequency is that wave at k h = pi: omega_max = 2 sqrt(a / m) / h,
+// so the leapfrog's omega dt <= 2 holds up to dt = h sqrt(m / a) = 1.
+TEST(TimeStep, TheLeapfrogThresholdIsWhereTheHighestModeReachesOmegaDtTwo) {
+  const LatticeThreshold t = lattice_threshold(scene("stress-lattice"), 1e-4, 40, 6);
+  ASSERT_FALSE(std::isnan(t.stable_dt));
+  EXPECT_NEAR(t.stable_dt, 1.0, 0.05);
+  EXPECT_NEAR(t.unstable_dt, 1.0, 0.05);
   EXPECT_LT(t.stable_dt, t.unstable_dt);
-  EXPECT_LT(t.unstable_dt, 1.0);  // and something below dt = 1 does not
-  for (const auto& [dt, worst] : t.tried)
-    if (dt <= t.stable_dt) EXPECT_LT(worst, 0.5) << dt;
+}
+
+TEST(TimeStep, BelowTheThresholdTheLatticeIsStillUnstableAtARateDtDoesNotSet) {
+  const Scene s = scene("stress-lattice");
+  const double coarse = noise_growth(s, 1e-8, 1.0 / 16, 12.0), fine = noise_growth(s, 1e-8, 1.0 / 32, 12.0);
+  EXPECT_GT(coarse, 0.3);
+  EXPECT_NEAR(coarse, fine, 0.15 * fine);
 }
 
 TEST(TimeStep, ASweptRunReportsEachStep) {
