@@ -379,6 +379,18 @@ ProgramComparison compare_neighbour(const Scene& scene_in, const std::string& pr
     words.insert(words.end(), m.drum.words.begin(), m.drum.words.begin() + out.drum_words);
     cc.state_checksum = state_checksum(words);
     out.cycles.push_back(cc);
+    if (ex.on_cycle) {
+      State ms;
+      ms.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t b = (i / kBlock) * kBlockWords, k = i % kBlock;
+        ms.x[i] = std::ldexp(to_fraction(m.memory[kX0 + i]), scale40::kPosition);
+        ms.y[i] = std::ldexp(to_fraction(m.memory[kY0 + i]), scale40::kPosition);
+        ms.vx[i] = std::ldexp(to_fraction(m.drum.words[b + k]), scale40::kVelocity);
+        ms.vy[i] = std::ldexp(to_fraction(m.drum.words[b + kBlock + k]), scale40::kVelocity);
+      }
+      ex.on_cycle(c, ms, model.chosen());
+    }
     if (c == 0) {
       at_cycle0 = m.breakdown();
       ex.load_time = m.clock;

@@ -4,6 +4,7 @@
 // (sim/fixed40.hpp) and measured against the double-precision reference.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -18,6 +19,9 @@
 #include "sim/scene.hpp"
 
 namespace maniac::sim {
+
+struct State;      // sim/state.hpp
+struct SiteLists;  // sim/neighbours.hpp (not included: its sim::Image would hide maniac::Image here)
 
 // The assembled program. The assembler's labels cannot hold a dot, so the
 // program marks its sections with labels sec_NAME; they are added to the
@@ -77,6 +81,11 @@ struct NeighbourExtras {
   std::string stopped;  // non-empty if the machine or the model stopped early
   std::vector<std::string> differing;  // the first few differing words, named
   NeighbourPrintout printout;
+  // Called at the end of every cycle (from cycle 0) with the machine's
+  // positions and velocities (its words, as doubles) and the eight each
+  // point chose (the 40-bit model's lists: the machine's state matches the
+  // model's word for word, which the comparison checks).
+  std::function<void(int cycle, const State& machine, const SiteLists& chosen)> on_cycle;
 };
 
 // Runs the program under `profile` with read-around checking at the

@@ -1,7 +1,12 @@
-# `maniac reproduce`: the report of the 1953 computation (report.md and its
-# figures, drawn with cairo).
+# `maniac reproduce`: the report of the 1953 computation (report.md,
+# report.html and their figures, drawn with cairo).
 add_library(maniac_report STATIC
+  canvas.cpp
   plot.cpp
+  gas.cpp
+  html.cpp
+  runs.cpp
+  statements.cpp
   report.cpp
   cli.cpp
 )

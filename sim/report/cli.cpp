@@ -15,7 +15,7 @@ namespace maniac {
 void register_report_commands(CLI::App& app) {
   auto o = std::make_shared<report::ReportOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "reproduce", "Run problem 1, problem 2 and the Jacobian scene on the emulator under each profile and write DIR/report.md with its figures");
+      "reproduce", "Run problem 1, problem 2 and the Jacobian scene on the emulator under each profile and write DIR/report.md, DIR/report.html and their figures");
   cmd->add_option("--out", o->out, "Output folder (default: out)");
   cmd->add_option("--cycles", o->cycles, "Cycles of each run (default: 100)")->check(CLI::Range(1, 100000));
   cmd->add_option("--profile", o->profile, "Machine profile, or all (default)");
@@ -24,32 +24,40 @@ void register_report_commands(CLI::App& app) {
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     report::ReportOptions options = *o;
-    const bool tty = isatty(STDOUT_FILENO) != 0;
+    // A progress bar with the time left, on the terminal only (stderr, so that
+    // the summary line on stdout stays clean); redrawn at most ten times a second.
+    const bool tty = isatty(STDERR_FILENO) != 0;
+    double last_draw = -1;
     if (tty) {
-      options.progress = [&](int done, int all, const std::string& what) {
+      options.progress = [&](double share, const std::string& what) {
         const double t = elapsed();
-        fmt::print("\r\033[K[{:>2}/{}] {} done, {:.0f} s elapsed, about {:.0f} s left", done, all, what, t,
-                   done > 0 ? t / done * (all - done) : 0.0);
-        std::fflush(stdout);
+        if (t - last_draw < 0.1 && share < 1) return;
+        last_draw = t;
+        constexpr int kWidth = 30;
+        const int filled = static_cast<int>(share * kWidth + 0.5);
+        const std::string left = share > 0.02 ? fmt::format("about {:.0f} s left", t / share * (1 - share)) : "estimating";
+        fmt::print(stderr, "\r\033[K[{}{}] {:3.0f}%  {:.0f} s, {}  ({})", std::string(static_cast<std::size_t>(filled), '#'),
+                   std::string(static_cast<std::size_t>(kWidth - filled), '.'), 100 * share, t, left, what);
+        std::fflush(stderr);
       };
-      fmt::print("reproduce: running ...");
-      std::fflush(stdout);
+      fmt::print(stderr, "reproduce: starting ...");
+      std::fflush(stderr);
     }
     try {
       const report::ReportResult r = report::make_report(options);
-      if (tty) fmt::print("\r\033[K");
-      fmt::print("wrote {} ({} files) in {:.1f} s; emulator against the 40-bit model: {} words differ\n", r.files.front(), r.files.size(),
+      if (tty) fmt::print(stderr, "\r\033[K");
+      fmt::print("wrote {} and {} ({} files) in {:.1f} s; emulator against the 40-bit model: {} words differ\n", r.files[0], r.files[1], r.files.size(),
                  elapsed(), r.differing_words);
       if (r.differing_words != 0) exit_with(1);
       if (r.stopped) exit_with(3);
     } catch (const CLI::Error&) {
       throw;
     } catch (const InputError& e) {
-      if (tty) fmt::print("\n");
+      if (tty) fmt::print(stderr, "\n");
       fmt::print(stderr, "{}\n", e.what());
       exit_with(2);
     } catch (const std::runtime_error& e) {
-      if (tty) fmt::print("\n");
+      if (tty) fmt::print(stderr, "\n");
       fmt::print(stderr, "{}\n", e.what());
       exit_with(2);
     }

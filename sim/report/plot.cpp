@@ -1,6 +1,5 @@
 #include "sim/report/plot.hpp"
 
-#include <cairo.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -12,50 +11,6 @@
 namespace maniac::report {
 
 namespace {
-
-struct Surface {
-  cairo_surface_t* surface;
-  cairo_t* cr;
-  Surface(int w, int h) : surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h)), cr(cairo_create(surface)) {
-    if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) throw std::runtime_error("cairo: cannot create a drawing surface");
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  }
-  ~Surface() {
-    cairo_destroy(cr);
-    cairo_surface_destroy(surface);
-  }
-  Surface(const Surface&) = delete;
-  Surface& operator=(const Surface&) = delete;
-
-  std::string png() {
-    cairo_surface_flush(surface);
-    std::string out;
-    const auto write = [](void* closure, const unsigned char* data, unsigned int length) -> cairo_status_t {
-      static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-      return CAIRO_STATUS_SUCCESS;
-    };
-    if (cairo_surface_write_to_png_stream(surface, write, &out) != CAIRO_STATUS_SUCCESS)
-      throw std::runtime_error("cairo: cannot encode the PNG");
-    return out;
-  }
-};
-
-void set(cairo_t* cr, Colour c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
-
-// Text anchored at (x, y): ax, ay in [0, 1] pick the anchor within its box.
-void text(cairo_t* cr, const std::string& s, double x, double y, double ax, double ay, double size, double angle = 0) {
-  cairo_set_font_size(cr, size);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  cairo_save(cr);
-  cairo_translate(cr, x, y);
-  cairo_rotate(cr, angle);
-  cairo_move_to(cr, -e.x_bearing - ax * e.width, -e.y_bearing - ay * e.height);
-  cairo_show_text(cr, s.c_str());
-  cairo_restore(cr);
-}
 
 std::string tick_label(double v, double step) {
   if (std::fabs(v) < step * 1e-6) return "0";
@@ -70,26 +25,34 @@ struct Frame {
   double py(double y) const { return bottom - (y - y0) / (y1 - y0) * (bottom - top); }
 };
 
-// Axes, grid, ticks and labels; x ticks are skipped when `x_ticks` is false.
-void draw_axes(cairo_t* cr, const Frame& f, const std::vector<double>& xt, const std::vector<double>& yt, const std::string& title,
-               const std::string& x_label, const std::string& y_label) {
+using Ticks = std::vector<std::pair<double, std::string>>;  // position (data units), label
+
+Ticks labelled(const std::vector<double>& t) {
+  Ticks out;
+  const double step = t.size() > 1 ? t[1] - t[0] : 1;
+  for (double v : t) out.emplace_back(v, tick_label(v, step));
+  return out;
+}
+
+// Axes, grid, ticks and labels.
+void draw_axes(cairo_t* cr, const Frame& f, const Ticks& xt, const Ticks& yt, const std::string& title, const std::string& x_label,
+               const std::string& y_label) {
   cairo_set_line_width(cr, 1);
-  const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
-  for (double y : yt) {
+  for (const auto& [y, label] : yt) {
     cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
     cairo_move_to(cr, f.left, std::round(f.py(y)) + 0.5);
     cairo_line_to(cr, f.right, std::round(f.py(y)) + 0.5);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, tick_label(y, ystep), f.left - 6, f.py(y), 1, 0.5, 12);
+    text(cr, label, f.left - 6, f.py(y), 1, 0.5, 12);
   }
-  for (double x : xt) {
+  for (const auto& [x, label] : xt) {
     cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
     cairo_move_to(cr, std::round(f.px(x)) + 0.5, f.top);
     cairo_line_to(cr, std::round(f.px(x)) + 0.5, f.bottom);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, tick_label(x, xstep), f.px(x), f.bottom + 6, 0.5, 0, 12);
+    text(cr, label, f.px(x), f.bottom + 6, 0.5, 0, 12);
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_rectangle(cr, f.left + 0.5, f.top + 0.5, f.right - f.left, f.bottom - f.top);
@@ -137,13 +100,6 @@ void legend(cairo_t* cr, double x, double y, const std::vector<std::pair<std::st
 
 }  // namespace
 
-Colour palette(std::size_t i) {
-  static const Colour colours[] = {{0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
-                                   {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.50, 0.50, 0.50},
-                                   {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81}, {0.20, 0.20, 0.20}, {0.65, 0.81, 0.89}};
-  return colours[i % (sizeof colours / sizeof colours[0])];
-}
-
 std::vector<double> nice_ticks(double lo, double hi, int target) {
   if (!(hi > lo)) hi = lo + 1;
   const double raw = (hi - lo) / std::max(1, target);
@@ -159,7 +115,11 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   return ticks;
 }
 
-std::string render_png(const LinePlot& plot) {
+std::string render_png(const LinePlot& plot_in) {
+  LinePlot plot = plot_in;
+  if (plot.log_y)
+    for (Series& se : plot.series)
+      for (double& y : se.y) y = y > 0 ? std::log10(y) : std::numeric_limits<double>::quiet_NaN();
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const Series& s : plot.series)
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -170,13 +130,23 @@ std::string render_png(const LinePlot& plot) {
   if (!std::isfinite(x0)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
   if (x1 <= x0) x1 = x0 + 1;
   if (y1 <= y0) y1 = y0 + 1;
-  const std::vector<double> xt = nice_ticks(x0, x1), yt0 = nice_ticks(y0, y1);
-  const double ystep = yt0.size() > 1 ? yt0[1] - yt0[0] : 1;
-  // The y range widened to whole ticks so that the lines do not touch the frame.
-  const double ylo = std::floor(y0 / ystep - 1e-9) * ystep, yhi = std::ceil(y1 / ystep + 1e-9) * ystep;
-  const std::vector<double> yt = nice_ticks(ylo, yhi);
-  Surface s(plot.width, plot.height);
-  cairo_t* cr = s.cr;
+  const Ticks xt = labelled(nice_ticks(x0, x1));
+  double ylo = 0, yhi = 0;
+  Ticks yt;
+  if (plot.log_y) {
+    // Whole decades, labelled as powers of ten.
+    ylo = std::floor(y0), yhi = std::max(ylo + 1, std::ceil(y1));
+    const int every = std::max(1, static_cast<int>(std::ceil((yhi - ylo) / 8)));
+    for (int e = static_cast<int>(ylo); e <= static_cast<int>(yhi); e += every) yt.emplace_back(e, e == 0 ? "1" : fmt::format("1e{}", e));
+  } else {
+    const std::vector<double> yt0 = nice_ticks(y0, y1);
+    const double ystep = yt0.size() > 1 ? yt0[1] - yt0[0] : 1;
+    // The y range widened to whole ticks so that the lines do not touch the frame.
+    ylo = std::floor(y0 / ystep - 1e-9) * ystep, yhi = std::ceil(y1 / ystep + 1e-9) * ystep;
+    yt = labelled(nice_ticks(ylo, yhi));
+  }
+  Canvas s(plot.width, plot.height);
+  cairo_t* cr = s.cr();
   const Frame f{70, 40, plot.width - 20.0, plot.height - 50.0, x0, x1, ylo, yhi};
   draw_axes(cr, f, xt, yt, plot.title, plot.x_label, plot.y_label);
   cairo_save(cr);
@@ -225,11 +195,11 @@ std::string render_png(const StackedBars& chart) {
   const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
   const double yhi = std::ceil(top / ystep - 1e-9) * ystep;
   yt = nice_ticks(0, yhi);
-  Surface s(chart.width, chart.height);
-  cairo_t* cr = s.cr;
+  Canvas s(chart.width, chart.height);
+  cairo_t* cr = s.cr();
   const double legend_width = 150;
   const Frame f{70, 40, chart.width - 20.0 - legend_width, chart.height - 60.0, 0, static_cast<double>(chart.bars.size()), 0, yhi};
-  draw_axes(cr, f, {}, yt, chart.title, "", chart.y_label);
+  draw_axes(cr, f, {}, labelled(yt), chart.title, "", chart.y_label);
   const double slot = (f.right - f.left) / std::max<std::size_t>(1, chart.bars.size());
   for (std::size_t i = 0; i < chart.bars.size(); ++i) {
     const Bar& b = chart.bars[i];

@@ -6,13 +6,9 @@
 #include <string>
 #include <vector>
 
-namespace maniac::report {
+#include "sim/report/canvas.hpp"
 
-struct Colour {
-  double r = 0, g = 0, b = 0;
-};
-// A fixed palette of distinguishable colours; index wraps.
-Colour palette(std::size_t i);
+namespace maniac::report {
 
 struct Series {
   std::string label;
@@ -25,6 +21,7 @@ struct LinePlot {
   std::string title, x_label, y_label;
   std::vector<Series> series;
   int width = 900, height = 560;
+  bool log_y = false;  // decades on the y axis; points with y <= 0 are skipped
 };
 
 struct Bar {

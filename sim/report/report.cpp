@@ -6,16 +6,18 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
-#include <limits>
+#include <map>
 #include <mutex>
 #include <thread>
 
 #include "emulator/atomic_file.hpp"
 #include "emulator/orders.hpp"
-#include "sim/programs/jacobian_program.hpp"
-#include "sim/programs/neighbour_program.hpp"
+#include "emulator/profile.hpp"
+#include "sim/report/gas.hpp"
+#include "sim/report/html.hpp"
 #include "sim/report/plot.hpp"
-#include "sim/scene.hpp"
+#include "sim/report/runs.hpp"
+#include "sim/report/statements.hpp"
 
 namespace maniac::report {
 
@@ -23,72 +25,12 @@ namespace {
 
 using namespace maniac::sim;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-struct Run {
-  std::string scene_name, profile;
-  ProgramComparison pc;
-  Breakdown breakdown;  // of the cycles timed (neighbour: cycles 1-N; Jacobian: cycle 1)
-  std::vector<SectionTime> sections;
-  int timed_cycles = 0;  // cycles that breakdown covers
-  std::string breakdown_of;
-  std::string note, stopped, ended;
-  // Machine time of cycles 1-N, summed from the per-cycle record.
-  Nanoseconds cycles_time = 0;
-  int cycles_counted = 0;
-  bool jacobian() const { return pc.program == "jacobian"; }
-  std::string label() const { return fmt::format("{} ({})", scene_name, profile); }
-  double minutes_per_cycle() const {
-    return cycles_counted > 0 ? static_cast<double>(cycles_time) / 60e9 / cycles_counted : kNaN;
-  }
-};
-
-Run execute(const std::string& scene_name, const std::string& profile, int cycles) {
-  const Scene scene = load_scene(resolve_scene_path(scene_name));
-  Run r;
-  r.scene_name = scene_name;
-  r.profile = profile;
-  if (scene.method == Method::Jacobian) {
-    JacobianRunResult jr = run_jacobian(scene, profile, cycles);
-    r.pc = std::move(jr.comparison);
-    r.breakdown = jr.cycle_breakdown;
-    r.sections = jr.cycle_sections;
-    r.timed_cycles = 1;
-    r.breakdown_of = "cycle 1";
-    // The program's own stop (T: the mesh tangled; P: pressure out of range),
-    // made by the machine and the model at the same sweep, ends the run; it is a result, not a failure.
-    if (!jr.model_stop.empty()) r.ended = fmt::format("ended at cycle {}: {}", jr.model_stop_cycle, jr.model_stop);
-    if (jr.stop.reason != StopReason::Halt) r.stopped = fmt::format("the machine stopped: {}", stop_name(jr.stop.reason));
-  } else {
-    NeighbourExtras ex;
-    r.pc = compare_neighbour(scene, profile, cycles, &ex);
-    r.breakdown = ex.cycles_breakdown;
-    r.sections = ex.cycles_sections;
-    r.timed_cycles = ex.cycles_run;
-    r.breakdown_of = fmt::format("the mean of cycles 1-{}", ex.cycles_run);
-    r.note = ex.profile_note;
-    r.stopped = ex.stopped;
-  }
-  for (const CycleComparison& c : r.pc.cycles)
-    if (c.cycle >= 1) r.cycles_time += c.machine_time, ++r.cycles_counted;
-  return r;
-}
-
-double ratio(double e1, double e2) { return e2 > 0 ? e1 / e2 : kNaN; }
-
-std::string num(double v, int decimals) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, decimals) : "-"; }
+const std::vector<int> kSnapshotCycles = {0, 12, 24, 36, 100};
 
 const CycleComparison* at_cycle(const Run& r, int cycle) {
   for (const CycleComparison& c : r.pc.cycles)
     if (c.cycle == cycle) return &c;
   return nullptr;
-}
-
-std::vector<double> ratios(const Run& r, bool emulated) {
-  std::vector<double> out;
-  for (const CycleComparison& c : r.pc.cycles)
-    out.push_back(emulated ? ratio(c.e1_emulated, c.e2_emulated) : ratio(c.e1_double, c.e2_double));
-  return out;
 }
 
 // The order mix of the timed cycles, per cycle: (multiply-like, add-type-like).
@@ -110,87 +52,66 @@ Mix mix_of(const Run& r) {
   return m;
 }
 
-struct Check {
-  std::string statement, criterion, numbers;
-  std::string verdict;  // PASS, FAIL, or "not enough cycles"
+std::string class_label(int c) { return std::string(time_class_name(static_cast<TimeClass>(c))); }
+
+// A run stopped because another failed (or the caller's progress threw).
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled") {}
 };
 
-std::vector<Check> check_statements(const Run& p1, const Run& p2) {
-  std::vector<Check> out;
-  const std::vector<double> r1 = ratios(p1, true), r2 = ratios(p2, true);
-  const int n1 = static_cast<int>(r1.size()) - 1, n2 = static_cast<int>(r2.size()) - 1;  // last cycle
-  // 1. Positive from the start.
-  {
-    Check c{"The ratio E1/E2 is positive from the start.", "E1 > 0, E2 > 0 and E1/E2 > 0 at every cycle from cycle 1 on (at cycle 0 the gas is at rest, E1 = E2 = 0), both problems", "", ""};
-    bool ok = n1 >= 1 && n2 >= 1;
-    double lo1 = std::numeric_limits<double>::infinity(), lo2 = lo1;
-    for (int i = 1; i <= n1; ++i) ok = ok && r1[i] > 0, lo1 = std::min(lo1, r1[i]);
-    for (int i = 1; i <= n2; ++i) ok = ok && r2[i] > 0, lo2 = std::min(lo2, r2[i]);
-    c.numbers = fmt::format("cycle 1: {} (problem 1), {} (problem 2); smallest over cycles 1-{}: {}, {}", num(n1 >= 1 ? r1[1] : kNaN, 4),
-                            num(n2 >= 1 ? r2[1] : kNaN, 4), std::min(n1, n2), num(lo1, 4), num(lo2, 4));
-    c.verdict = n1 < 1 || n2 < 1 ? "not enough cycles" : ok ? "PASS" : "FAIL";
-    out.push_back(c);
-  }
-  // 2. Later mostly downward.
-  {
-    const int from = 3, to = 36;
-    Check c{"The motion later becomes mostly downward.",
-            fmt::format("E1/E2 < 1 at every cycle {}-{} (or to the last cycle), lower at the end than at cycle {}, and falling in at least two "
-                        "thirds of the steps, both problems",
-                        from, to, from),
-            "", ""};
-    std::string numbers;
-    bool ok = true, enough = true;
-    for (const auto* r : {&r1, &r2}) {
-      const int last = std::min(to, static_cast<int>(r->size()) - 1);
-      if (last < from + 3) {
-        enough = false;
-        continue;
+// The runs, `jobs` at a time (each run is independent). The first failure
+// cancels the rest at their next cycle and is rethrown.
+std::vector<Run> run_all(const std::vector<RunRequest>& work, const ReportOptions& o) {
+  std::vector<Run> runs(work.size());
+  std::vector<std::exception_ptr> errors(work.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> cancel{false};
+  std::mutex progress_mutex;
+  double total = 0, done = 0;
+  for (const RunRequest& q : work) total += run_cost(q.scene, q.cycles);
+  const auto worker = [&] {
+    for (std::size_t i; (i = next++) < work.size() && !cancel;) {
+      RunRequest q = work[i];
+      const std::string what = fmt::format("{} ({})", q.scene, q.profile);
+      q.advance = [&](double units) {
+        if (cancel) throw Cancelled();
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        done += units;
+        if (o.progress) o.progress(std::min(1.0, done / total), what);
+      };
+      try {
+        runs[i] = execute(q);
+      } catch (...) {
+        errors[i] = std::current_exception();
+        cancel = true;
       }
-      double hi = 0;
-      int falls = 0;
-      for (int i = from; i <= last; ++i) hi = std::max(hi, (*r)[i]);
-      for (int i = from + 1; i <= last; ++i) falls += (*r)[i] < (*r)[i - 1];
-      const bool this_ok = hi < 1 && (*r)[last] < (*r)[from] && 3 * falls >= 2 * (last - from);
-      ok = ok && this_ok;
-      numbers += fmt::format("{}problem {}: cycle {} {}, cycle {} {}, largest {}, falling in {} of {} steps", numbers.empty() ? "" : "; ",
-                             r == &r1 ? 1 : 2, from, num((*r)[from], 4), last, num((*r)[last], 4), num(hi, 4), falls, last - from);
     }
-    c.numbers = numbers;
-    c.verdict = !enough ? "not enough cycles" : ok ? "PASS" : "FAIL";
-    out.push_back(c);
-  }
-  // 3. Problem 1 rises again toward a constant below one.
-  {
-    Check c{"In problem 1 the ratio rises again, toward a constant below one.",
-            "the minimum of E1/E2 (cycles 1-N) comes at least 10 cycles before the end; the last value is at least 10% above it and "
-            "below 1; over the last 10 cycles it changes by less per cycle than on average from the minimum to 10 cycles before the end "
-            "(levelling off)",
-            "", ""};
-    if (n1 < 20) {
-      c.numbers = fmt::format("{} cycles run", n1);
-      c.verdict = "not enough cycles";
-    } else {
-      int imin = 1;
-      for (int i = 1; i <= n1; ++i)
-        if (r1[i] < r1[imin]) imin = i;
-      const double last = r1[n1];
-      bool ok = imin <= n1 - 10 && last >= 1.1 * r1[imin] && last < 1;
-      double rise_rate = kNaN, tail_rate = std::fabs(r1[n1] - r1[n1 - 10]) / 10;
-      if (imin < n1 - 10) rise_rate = (r1[n1 - 10] - r1[imin]) / (n1 - 10 - imin);
-      ok = ok && std::isfinite(rise_rate) && rise_rate > 0 && tail_rate < rise_rate;
-      c.numbers = fmt::format("minimum {} at cycle {}; cycle {}: {}; cycle {}: {}; rise from the minimum {}/cycle, over the last 10 cycles "
-                              "{}/cycle",
-                              num(r1[imin], 4), imin, n1 - 10, num(r1[n1 - 10], 4), n1, num(last, 4), num(rise_rate, 5),
-                              num(tail_rate, 5));
-      c.verdict = ok ? "PASS" : "FAIL";
+  };
+  std::vector<std::thread> pool;
+  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(work.size())));
+  for (int t = 1; t < jobs; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  // The first real failure, not a run cancelled because of it.
+  for (const auto& e : errors) {
+    if (!e) continue;
+    try {
+      std::rethrow_exception(e);
+    } catch (const Cancelled&) {
+    } catch (...) {
+      throw;
     }
-    out.push_back(c);
   }
-  return out;
+  return runs;
 }
 
-std::string class_label(int c) { return std::string(time_class_name(static_cast<TimeClass>(c))); }
+struct Picture {
+  std::string name, png;
+  int width = 0, height = 0;
+};
+
+Picture picture(const std::string& name, const LinePlot& p) { return {name, render_png(p), p.width, p.height}; }
+Picture picture(const std::string& name, const StackedBars& c) { return {name, render_png(c), c.width, c.height}; }
 
 }  // namespace
 
@@ -201,55 +122,38 @@ ReportResult make_report(const ReportOptions& o) {
   } else {
     profiles = {o.profile};
   }
+  for (const std::string& p : profiles) (void)find_profile(p);  // a bad name fails before any work
   const std::vector<std::string> scenes = {"problem1", "problem2", "jacobian"};
-  std::vector<std::pair<std::string, std::string>> work;  // scene, profile
+  std::vector<RunRequest> work;
+  std::vector<int> snapshot_cycles;
+  for (int c : kSnapshotCycles)
+    if (c <= o.cycles) snapshot_cycles.push_back(c);
+  if (o.cycles < kSnapshotCycles.back()) snapshot_cycles.push_back(o.cycles);
   for (const std::string& p : profiles)
-    for (const std::string& s : scenes) work.emplace_back(s, p);
-
-  // The runs, `jobs` at a time (each run is independent).
-  std::vector<Run> runs(work.size());
-  std::vector<std::exception_ptr> errors(work.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> done{0};
-  std::mutex progress_mutex;
-  const auto worker = [&] {
-    for (std::size_t i; (i = next++) < work.size();) {
-      try {
-        runs[i] = execute(work[i].first, work[i].second, o.cycles);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-      const int d = ++done;
-      if (o.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        o.progress(d, static_cast<int>(work.size()), fmt::format("{} ({})", work[i].first, work[i].second));
-      }
+    for (const std::string& s : scenes) {
+      RunRequest q;
+      q.scene = s;
+      q.profile = p;
+      q.cycles = o.cycles;
+      // The gas is the same under every profile (the words match the model's): pictures from the first.
+      if (p == profiles.front()) q.snapshot_cycles = snapshot_cycles;
+      work.push_back(q);
     }
-  };
-  {
-    std::vector<std::thread> pool;
-    const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(work.size())));
-    for (int t = 1; t < jobs; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-  }
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  const std::vector<Run> runs = run_all(work, o);
 
   const auto find = [&](const std::string& scene, const std::string& profile) -> const Run& {
     for (const Run& r : runs)
       if (r.scene_name == scene && r.profile == profile) return r;
     throw std::logic_error("no such run");
   };
-
-  std::filesystem::create_directories(o.out);
   const auto path = [&](const std::string& name) { return (std::filesystem::path(o.out) / name).string(); };
   ReportResult result;
 
   // ---- figures ----
   const Run& p1 = find("problem1", profiles.front());
   const Run& p2 = find("problem2", profiles.front());
-  std::vector<std::pair<std::string, std::string>> images;  // name, contents
+  const Run& jc = find("jacobian", profiles.front());
+  std::vector<Picture> images;
   for (int limit : {36, o.cycles}) {
     if (limit == 36 && o.cycles <= 36) continue;
     LinePlot plot;
@@ -272,11 +176,11 @@ ReportResult make_report(const ReportOptions& o) {
       }
       ++k;
     }
-    images.emplace_back(limit == 36 ? "figure1-36.png" : "figure1.png", render_png(plot));
+    images.push_back(picture(limit == 36 ? "figure1-36.png" : "figure1.png", plot));
   }
   {
     StackedBars chart;
-    chart.title = "Machine time per cycle by order class (minutes; neighbour: mean of cycles 1-N, Jacobian: cycle 1)";
+    chart.title = "Machine time per cycle by order class (neighbour: mean of cycles 1-N; Jacobian: cycle 1)";
     chart.y_label = "minutes a cycle";
     for (int c = 0; c < kTimeClassCount; ++c) chart.segments.push_back(class_label(c));
     chart.segments.push_back("fetch");
@@ -290,7 +194,78 @@ ReportResult make_report(const ReportOptions& o) {
       b.reference = r.pc.reported_minutes_per_cycle;
       chart.bars.push_back(std::move(b));
     }
-    images.emplace_back("time-by-class.png", render_png(chart));
+    images.push_back(picture("time-by-class.png", chart));
+  }
+  {
+    StackedBars chart;
+    chart.title = "Machine time per cycle by program section (neighbour: mean of cycles 1-N; Jacobian: cycle 1)";
+    chart.y_label = "minutes a cycle";
+    chart.reference_label = "reported (LA-1557)";
+    for (const Run& r : runs)
+      for (const SectionTime& s : r.sections)
+        if (s.orders > 0 && std::find(chart.segments.begin(), chart.segments.end(), s.name) == chart.segments.end())
+          chart.segments.push_back(s.name);
+    for (const Run& r : runs) {
+      Bar b;
+      b.label = fmt::format("{} {}", r.scene_name, r.profile);
+      b.values.assign(chart.segments.size(), 0.0);
+      const double per = r.timed_cycles > 0 ? 1.0 / r.timed_cycles / 60e9 : 0;
+      for (const SectionTime& s : r.sections)
+        for (std::size_t k = 0; k < chart.segments.size(); ++k)
+          if (chart.segments[k] == s.name) b.values[k] += static_cast<double>(s.time) * per;
+      b.reference = r.pc.reported_minutes_per_cycle;
+      chart.bars.push_back(std::move(b));
+    }
+    images.push_back(picture("time-by-section.png", chart));
+  }
+  std::map<std::string, GasPicture> gas;
+  for (const Run* r : {&p1, &p2, &jc}) {
+    const std::string name = fmt::format("gas-{}.png", r->scene_name);
+    const std::string title =
+        r->jacobian() ? fmt::format("{}: the Jacobian program's points and mesh (the 40-bit model's words, which the emulator matches)", r->scene_name)
+                      : fmt::format("{}: the neighbour program's points, as the emulated machine holds them", r->scene_name);
+    GasPicture g = render_gas(r->scene, r->snapshots, title);
+    images.push_back({name, g.png, g.width, g.height});
+    gas.emplace(r->scene_name, std::move(g));
+  }
+  {
+    LinePlot plot;
+    plot.title = "Neighbour relations changed per cycle (of each point's eight; profile " + profiles.front() + ")";
+    plot.x_label = "cycle";
+    plot.y_label = "changed since the cycle before, mean a point";
+    int k = 0;
+    for (const Run* r : {&p1, &p2}) {
+      for (bool edge : {true, false}) {
+        Series s;
+        s.label = fmt::format("{} {} ({} points)", r->scene_name, edge ? "boundary" : "interior",
+                              edge ? r->changes.boundary_points : r->changes.interior_points);
+        s.colour = palette(static_cast<std::size_t>(2 * k + (edge ? 0 : 1)));
+        s.dashed = !edge;
+        for (std::size_t i = 0; i < r->changes.cycle.size(); ++i) {
+          s.x.push_back(r->changes.cycle[i]);
+          s.y.push_back(edge ? r->changes.boundary[i] : r->changes.interior[i]);
+        }
+        plot.series.push_back(std::move(s));
+      }
+      ++k;
+    }
+    images.push_back(picture("neighbour-changes.png", plot));
+  }
+  {
+    LinePlot plot;
+    plot.title = "Emulator against the double reference: the largest position gap each cycle";
+    plot.x_label = "cycle";
+    plot.y_label = "largest |emulator - double| (lattice spacings)";
+    plot.log_y = true;
+    int k = 0;
+    for (const Run* r : {&p1, &p2, &jc}) {
+      Series s;
+      s.label = r->label();
+      s.colour = palette(static_cast<std::size_t>(2 * k++));
+      for (const CycleComparison& c : r->pc.cycles) s.x.push_back(c.cycle), s.y.push_back(c.max_position_gap);
+      plot.series.push_back(std::move(s));
+    }
+    images.push_back(picture("deviation.png", plot));
   }
 
   // ---- report.md ----
@@ -319,7 +294,9 @@ ReportResult make_report(const ReportOptions& o) {
   for (const Run& r : runs)
     if (!r.ended.empty()) line(""), line(fmt::format("{}: the program {} (the machine and the 40-bit model stop at the same sweep).", r.label(), r.ended));
   line("");
-  line("![Machine time per cycle by order class](time-by-class.png)");
+  line("![Machine time per cycle by order class, against the reported 3 and 2 minutes (dashed)](time-by-class.png)");
+  line("");
+  line("![Machine time per cycle by program section, against the reported 3 and 2 minutes (dashed)](time-by-section.png)");
   line("");
   line("## Where the time goes");
   line("");
@@ -364,77 +341,10 @@ ReportResult make_report(const ReportOptions& o) {
     }
     line("");
   }
-  line("## Emulated against the 40-bit model and the double reference");
-  line("");
-  line("State words differing between the emulator and the native 40-bit model, summed over all cycles (must be 0), and the largest "
-       "deviation from the double-precision reference over the run.");
-  line("");
-  line("| run | cycles compared | words differing | max abs(dE1) | max abs(dE2) | max position gap (spacings) | machine stopped early |");
-  line("|---|---:|---:|---:|---:|---:|---|");
-  for (const Run& r : runs) {
-    std::size_t differing = 0;
-    double gap = 0, de1 = 0, de2 = 0;
-    for (const CycleComparison& c : r.pc.cycles) {
-      differing += c.differing_words;
-      gap = std::max(gap, c.max_position_gap);
-      de1 = std::max(de1, std::fabs(c.e1_emulated - c.e1_double));
-      de2 = std::max(de2, std::fabs(c.e2_emulated - c.e2_double));
-    }
-    result.differing_words += differing;
-    result.stopped = result.stopped || !r.stopped.empty();
-    line(fmt::format("| {} | {} | {} | {:.3g} | {:.3g} | {:.3g} | {} |", r.label(), r.pc.cycles.size(), differing, de1, de2, gap,
-                     r.stopped.empty() ? "no" : r.stopped));
-  }
-  line("");
-  line(fmt::format("**Check: {}** ({} words differ in all runs).", result.differing_words == 0 ? "PASS" : "FAIL", result.differing_words));
-  line("");
-  line("## Memory and read-around");
-  line("");
-  line("| run | Williams words | drum words | read-around failures | note |");
-  line("|---|---:|---:|---:|---|");
-  for (const Run& r : runs)
-    line(fmt::format("| {} | {} | {} | {} | {} |", r.label(), r.pc.williams_words, r.pc.drum_words, r.pc.read_around_failures, r.note));
-  line("");
-  line("## Figure 1 again: E1/E2 per cycle");
-  line("");
-  line(fmt::format("E1/E2 as the emulated program printed it and as the double reference computes it (profile {}; the ratios do not "
-                   "depend on the profile). At cycle 0 the gas is at rest and the ratio is undefined (-). Machine time is the cycle's "
-                   "on the emulator, in seconds.",
-                   profiles.front()));
-  line("");
-  for (const auto& [name, bytes] : images)
-    if (name.rfind("figure1", 0) == 0) line(fmt::format("![E1/E2 against cycle]({})", name)), line("");
-  line("| cycle | problem 1 emulator | problem 1 double | problem 1 machine time (s) | problem 2 emulator | problem 2 double | problem 2 machine time (s) |");
-  line("|---:|---:|---:|---:|---:|---:|---:|");
-  std::vector<int> rows;
-  for (int c = 0; c <= std::min(36, o.cycles); ++c) rows.push_back(c);
-  if (o.cycles > 36) rows.push_back(std::min(100, o.cycles));
-  if (o.cycles > 100) rows.push_back(o.cycles);
-  for (int c : rows) {
-    const CycleComparison* a = at_cycle(p1, c);
-    const CycleComparison* b = at_cycle(p2, c);
-    const auto cells = [](const CycleComparison* x) {
-      if (x == nullptr) return std::string("- | - | -");
-      return fmt::format("{} | {} | {:.3f}", num(ratio(x->e1_emulated, x->e2_emulated), 6), num(ratio(x->e1_double, x->e2_double), 6),
-                         static_cast<double>(x->machine_time) / 1e9);
-    };
-    line(fmt::format("| {} | {} | {} |", c, cells(a), cells(b)));
-  }
-  line("");
-  line("### The report's three statements, checked (emulator's E1/E2)");
-  line("");
-  line("| statement | criterion | numbers | result |");
-  line("|---|---|---|---|");
-  for (const Check& c : check_statements(p1, p2)) line(fmt::format("| {} | {} | {} | **{}** |", c.statement, c.criterion, c.numbers, c.verdict));
-  line("");
-
-  // ---- inference ----
   line("## What the two reported figures imply (an inference, not a measurement)");
   line("");
   {
-    const Run& nb = p1;
-    const Run& jc = find("jacobian", profiles.front());
-    const Mix a = mix_of(nb), b = mix_of(jc);
+    const Mix a = mix_of(p1), b = mix_of(jc);
     const double t1 = 180, t2 = 120;
     const double det = a.add * b.multiply - b.add * a.multiply;
     const double ta = (t1 * b.multiply - t2 * a.multiply) / det, tm = (a.add * t2 - b.add * t1) / det;
@@ -453,12 +363,13 @@ ReportResult make_report(const ReportOptions& o) {
     line("");
     line(fmt::format("Solution: **t_a = {:.1f} us, t_m = {:.1f} us** (determinant {:.4g}).", ta * 1e6, tm * 1e6, det));
     line("");
-    line("| | add-type (us) | multiply (us) | operations a second (at the add time) |");
-    line("|---|---:|---:|---:|");
-    line(fmt::format("| implied by the two reported times | {:.1f} | {:.1f} | {} |", ta * 1e6, tm * 1e6, ta > 0 ? num(1 / ta, 0) : "-"));
-    line("| IAS machine | 62 | 713 | 16,129 |");
-    line("| ORDVAC | 72 | 732 | 13,889 |");
-    line("| MANIAC I, as quoted (10,000 operations a second) | 100 | - | 10,000 |");
+    line("| | add-type (us) | multiply (us) | operations a second (at the add time) | source |");
+    line("|---|---:|---:|---:|---|");
+    line(fmt::format("| implied by the two reported times | {:.1f} | {:.1f} | {} | this inference |", ta * 1e6, tm * 1e6,
+                     ta > 0 ? num(1 / ta, 0) : "-"));
+    line("| IAS machine | 62 | 713 | 16,129 | sourced: Wikipedia \"IAS machine\" |");
+    line("| ORDVAC | 72 | 732 | 13,889 | secondary: Wikipedia \"ORDVAC\" |");
+    line("| MANIAC I, as quoted (10,000 operations a second) | 100 | - | 10,000 | secondary: Grokipedia \"MANIAC I\" (no add or multiply time found) |");
     line("");
     if (!(ta > 0) || !(tm > 0) || tm < ta) {
       line(fmt::format(
@@ -485,18 +396,159 @@ ReportResult make_report(const ReportOptions& o) {
     }
     line("");
   }
-  line("## Files");
+  line("## Figure 1 again: E1/E2 per cycle");
   line("");
-  for (const auto& [name, bytes] : images) line(fmt::format("- [{}]({})", name, name));
+  line(fmt::format("E1/E2 as the emulated program printed it and as the double reference computes it (profile {}; the ratios do not "
+                   "depend on the profile). At cycle 0 the gas is at rest and the ratio is undefined (-). Machine time is the cycle's "
+                   "on the emulator, in seconds.",
+                   profiles.front()));
+  line("");
+  for (const Picture& p : images)
+    if (p.name.rfind("figure1", 0) == 0)
+      line(fmt::format("![Figure 1 again: E1/E2 against cycle, emulator (solid) and double reference (dashed), {}]({})",
+                       p.name == "figure1-36.png" ? "cycles 0-36 (the span of LA-1557's Figure 1)" : fmt::format("cycles 0-{}", o.cycles), p.name)),
+          line("");
+  line("| cycle | problem 1 emulator | problem 1 double | problem 1 machine time (s) | problem 2 emulator | problem 2 double | problem 2 machine time (s) |");
+  line("|---:|---:|---:|---:|---:|---:|---:|");
+  std::vector<int> rows;
+  for (int c = 0; c <= std::min(36, o.cycles); ++c) rows.push_back(c);
+  if (o.cycles > 36) rows.push_back(std::min(100, o.cycles));
+  if (o.cycles > 100) rows.push_back(o.cycles);
+  for (int c : rows) {
+    const CycleComparison* a = at_cycle(p1, c);
+    const CycleComparison* b = at_cycle(p2, c);
+    const auto cells = [](const CycleComparison* x) {
+      if (x == nullptr) return std::string("- | - | -");
+      return fmt::format("{} | {} | {:.3f}", num(ratio(x->e1_emulated, x->e2_emulated), 6), num(ratio(x->e1_double, x->e2_double), 6),
+                         static_cast<double>(x->machine_time) / 1e9);
+    };
+    line(fmt::format("| {} | {} | {} |", c, cells(a), cells(b)));
+  }
+  line("");
+  line("### The report's three statements, checked (emulator's E1/E2)");
+  line("");
+  line("| statement | criterion | numbers | result |");
+  line("|---|---|---|---|");
+  for (const Check& c : check_statements(p1, p2)) line(fmt::format("| {} | {} | {} | **{}** |", c.statement, c.criterion, c.numbers, c.verdict));
   line("");
 
-  // Figures first, the report that links them last: a reader never finds report.md pointing at a missing picture.
-  for (const auto& [name, bytes] : images) {
-    write_file_atomically(path(name), bytes);
-    result.files.push_back(path(name));
+  line("## The gas");
+  line("");
+  line(fmt::format("Points at cycles {} of each run (profile {}; the positions are the same under every profile, word for word). The "
+                   "walls are the vessel's (all four are mirror walls with a reflecting backstop); the dashed line is the gas at cycle 0, "
+                   "its flat surface with the triangular prominence below it; each point is coloured by its speed, on one scale for the "
+                   "row. The double reference lies within the largest position gap of the table below of every point, far too close to "
+                   "draw apart.",
+                   fmt::join(snapshot_cycles, ", "), profiles.front()));
+  line("");
+  for (const Run* r : {&p1, &p2, &jc}) {
+    const GasPicture& g = gas.at(r->scene_name);
+    std::string caption = fmt::format("{}: points coloured by speed at cycles {}", r->scene_name, fmt::join(snapshot_cycles, ", "));
+    if (r->jacobian()) {
+      std::vector<int> shown;
+      for (const Snapshot& s : r->snapshots) shown.push_back(s.cycle);
+      caption = fmt::format("{}: points and mesh at cycles {}; {} cell{} drawn tangled (2J <= 0, filled red) in these panels", r->scene_name,
+                            fmt::join(shown, ", "), g.tangled_cells, g.tangled_cells == 1 ? "" : "s");
+      for (const Snapshot& s : r->snapshots)
+        if (!s.note.empty()) caption += fmt::format("; cycle {} is {}", s.cycle, s.note);
+    }
+    line(fmt::format("![{}](gas-{}.png)", caption, r->scene_name));
+    line("");
   }
+  line("The Jacobian method's pictures are the positions of its native 40-bit model after each sweep (the emulator's words equal "
+       "the model's, 0 differing, table below); its mesh is sim/jacobian's, the cells of four lattice neighbours plus the cells "
+       "closed by the mirror walls' images (drawn clipped to the vessel).");
+  line("");
+  line("### Neighbour relations changed per cycle");
+  line("");
+  line("For each point, how many of its eight nearest (as the program chose them, wall images included) were not among its eight of "
+       "the cycle before. Boundary points: at cycle 0 one of the eight lattice places around the point holds no point (the place "
+       "is in the vacuum, on the free surface and the prominence's edges, or beyond a wall); the rest are interior.");
+  line("");
+  line("![Neighbour relations changed per cycle, interior against boundary points](neighbour-changes.png)");
+  line("");
+  line("| run | interior points | boundary points | changed, interior (all cycles) | changed, boundary (all cycles) | a point a cycle, interior | a point a cycle, boundary |");
+  line("|---|---:|---:|---:|---:|---:|---:|");
+  for (const Run* r : {&p1, &p2}) {
+    const NeighbourChanges& c = r->changes;
+    const double cycles = std::max<std::size_t>(1, c.cycle.size());
+    line(fmt::format("| {} | {} | {} | {} | {} | {} | {} |", r->label(), c.interior_points, c.boundary_points, c.interior_total, c.boundary_total,
+                     num(c.interior_points ? static_cast<double>(c.interior_total) / c.interior_points / cycles : kNaN, 3),
+                     num(c.boundary_points ? static_cast<double>(c.boundary_total) / c.boundary_points / cycles : kNaN, 3)));
+  }
+  line("");
+  line("## Emulated against the 40-bit model and the double reference");
+  line("");
+  line("State words differing between the emulator and the native 40-bit model, summed over all cycles (must be 0), and the largest "
+       "deviation from the double-precision reference over the run.");
+  line("");
+  line("| run | cycles compared | words differing | most in one cycle | max abs(dE1) | max abs(dE2) | max position gap (spacings) | machine stopped early |");
+  line("|---|---:|---:|---:|---:|---:|---:|---|");
+  for (const Run& r : runs) {
+    std::size_t differing = 0, worst = 0;
+    double gap = 0, de1 = 0, de2 = 0;
+    for (const CycleComparison& c : r.pc.cycles) {
+      differing += c.differing_words;
+      worst = std::max(worst, c.differing_words);
+      gap = std::max(gap, c.max_position_gap);
+      de1 = std::max(de1, std::fabs(c.e1_emulated - c.e1_double));
+      de2 = std::max(de2, std::fabs(c.e2_emulated - c.e2_double));
+    }
+    result.differing_words += differing;
+    result.stopped = result.stopped || !r.stopped.empty();
+    line(fmt::format("| {} | {} | {} | {} | {:.3g} | {:.3g} | {:.3g} | {} |", r.label(), r.pc.cycles.size(), differing, worst, de1, de2, gap,
+                     r.stopped.empty() ? "no" : r.stopped));
+  }
+  line("");
+  line(fmt::format("**Check: {}** ({} words differ in all runs).", result.differing_words == 0 ? "PASS" : "FAIL", result.differing_words));
+  line("");
+  line(fmt::format("![The largest gap between the emulator's positions and the double reference's, per cycle (profile {}; log scale; "
+                   "cycle 0 has none)](deviation.png)",
+                   profiles.front()));
+  line("");
+  line("## Memory and read-around");
+  line("");
+  line("Williams words: of the 1,024, those the program's code, constants, storage and X, Y arrays take. Drum words: those the "
+       "program's records use. Read-around: every run checks each access against the profile's limit and stops at the first failure.");
+  line("");
+  line("| run | Williams words | drum words | read-around failures | note |");
+  line("|---|---:|---:|---:|---|");
+  for (const Run& r : runs)
+    line(fmt::format("| {} | {} | {} | {} | {} |", r.label(), r.pc.williams_words, r.pc.drum_words, r.pc.read_around_failures, r.note));
+  line("");
+  for (const Run& r : runs) {
+    if (r.pc.read_around_report.empty()) continue;
+    line(fmt::format("Read-around statistics, {} (the most disturbed spots):", r.label()));
+    line("");
+    std::size_t start = 0;
+    const std::string& t = r.pc.read_around_report;
+    while (start < t.size()) {
+      const std::size_t end = t.find('\n', start);
+      line("    " + t.substr(start, end == std::string::npos ? std::string::npos : end - start));
+      if (end == std::string::npos) break;
+      start = end + 1;
+    }
+    line("");
+  }
+  line("## Files");
+  line("");
+  line("- [report.md](report.md), [report.html](report.html) (the same, the pictures inline)");
+  for (const Picture& p : images) line(fmt::format("- [{}]({}) ({} x {})", p.name, p.name, p.width, p.height));
+
+  std::map<std::string, std::string> by_name;
+  for (const Picture& p : images) by_name[p.name] = p.png;
+  const std::string html = markdown_to_html(md, by_name, "The 1953 computation on an emulated MANIAC I");
+
+  // Everything is made; now the files: the pictures first, the reports that link them last.
+  std::filesystem::create_directories(o.out);
+  for (const Picture& p : images) {
+    write_file_atomically(path(p.name), p.png);
+    result.files.push_back(path(p.name));
+    result.images.push_back({p.name, p.width, p.height});
+  }
+  write_file_atomically(path("report.html"), html);
   write_file_atomically(path("report.md"), md);
-  result.files.insert(result.files.begin(), path("report.md"));
+  result.files.insert(result.files.begin(), {path("report.md"), path("report.html")});
   result.markdown = std::move(md);
   return result;
 }

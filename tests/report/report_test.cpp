@@ -1,24 +1,36 @@
-// The report on 3 cycles: the files are there, the pictures are PNG, and the
-// tables agree with traces/problem1.trace (machine time of cycles 1-3).
+// The report on 3 cycles: every file is there, the pictures decode as PNG
+// (cairo) at the sizes drawn, report.html embeds every one of them and fetches
+// nothing, the tables agree with the golden traces in traces/, and a failed or
+// interrupted run leaves no report behind.
 #include "sim/report/report.hpp"
 
+#include <cairo.h>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <unistd.h>
 
 #include "emulator/atomic_file.hpp"
 #include "emulator/home.hpp"
+#include "sim/programs/jacobian_program.hpp"
 #include "sim/programs/trace.hpp"
+#include "sim/report/html.hpp"
 #include "sim/report/plot.hpp"
 
 namespace maniac::report {
 namespace {
 
 namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& what) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("maniac-report-test-{}-{}", what, ::getpid());
+  fs::remove_all(dir);
+  return dir;
+}
 
 std::string table_row(const std::string& md, const std::string& start) {
   std::istringstream in(md);
@@ -27,67 +39,231 @@ std::string table_row(const std::string& md, const std::string& start) {
   return "";
 }
 
-TEST(Report, ThreeCyclesMatchTheTraces) {
-  const fs::path dir = fs::temp_directory_path() / fmt::format("maniac-report-test-{}", ::getpid());
-  fs::remove_all(dir);
+std::vector<std::string> cells_of(const std::string& row) {
+  std::vector<std::string> cells;
+  std::istringstream in(row.substr(1));
+  for (std::string cell; std::getline(in, cell, '|');) cells.push_back(cell);
+  return cells;
+}
+
+std::string three(double v) { return fmt::format("{:.3f}", v); }
+
+// The PNG's size as cairo decodes it; {-1, -1} when it does not decode.
+std::pair<int, int> png_size(const std::string& bytes) {
+  struct Reader {
+    const std::string* s;
+    std::size_t at = 0;
+  } reader{&bytes};
+  const auto read = [](void* closure, unsigned char* data, unsigned int length) -> cairo_status_t {
+    auto* r = static_cast<Reader*>(closure);
+    if (r->at + length > r->s->size()) return CAIRO_STATUS_READ_ERROR;
+    std::copy_n(r->s->data() + r->at, length, data);
+    r->at += length;
+    return CAIRO_STATUS_SUCCESS;
+  };
+  cairo_surface_t* s = cairo_image_surface_create_from_png_stream(read, &reader);
+  std::pair<int, int> out{-1, -1};
+  if (cairo_surface_status(s) == CAIRO_STATUS_SUCCESS) out = {cairo_image_surface_get_width(s), cairo_image_surface_get_height(s)};
+  cairo_surface_destroy(s);
+  return out;
+}
+
+class ThreeCycles : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(scratch("three"));
+    ReportOptions o;
+    o.out = dir_->string();
+    o.cycles = 3;
+    shares_ = new std::vector<double>;
+    o.progress = [](double share, const std::string&) { shares_->push_back(share); };
+    result_ = new ReportResult(make_report(o));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+    delete result_;
+    delete shares_;
+  }
+  static fs::path* dir_;
+  static ReportResult* result_;
+  static std::vector<double>* shares_;
+};
+fs::path* ThreeCycles::dir_ = nullptr;
+ReportResult* ThreeCycles::result_ = nullptr;
+std::vector<double>* ThreeCycles::shares_ = nullptr;
+
+TEST_F(ThreeCycles, WritesEveryFileAndNothingElse) {
+  const ReportResult& r = *result_;
+  EXPECT_EQ(r.differing_words, 0u);
+  EXPECT_FALSE(r.stopped);
+  std::set<std::string> expected = {"report.md", "report.html"};
+  for (const ReportImage& im : r.images) expected.insert(im.name);
+  for (const char* name : {"figure1.png", "time-by-class.png", "time-by-section.png", "gas-problem1.png", "gas-problem2.png",
+                           "gas-jacobian.png", "neighbour-changes.png", "deviation.png"})
+    EXPECT_TRUE(expected.contains(name)) << name;
+  std::set<std::string> found;
+  for (const auto& e : fs::directory_iterator(*dir_)) found.insert(e.path().filename().string());
+  EXPECT_EQ(found, expected);  // no temporary files left behind
+  EXPECT_EQ(read_file((*dir_ / "report.md").string()), r.markdown);
+  // The progress climbs to the whole.
+  ASSERT_FALSE(shares_->empty());
+  EXPECT_TRUE(std::is_sorted(shares_->begin(), shares_->end()));
+  EXPECT_DOUBLE_EQ(shares_->back(), 1.0);
+}
+
+TEST_F(ThreeCycles, PicturesDecodeAtTheirSizes) {
+  for (const ReportImage& im : result_->images) {
+    const std::string png = read_file((*dir_ / im.name).string());
+    const auto [w, h] = png_size(png);
+    EXPECT_EQ(w, im.width) << im.name;
+    EXPECT_EQ(h, im.height) << im.name;
+    EXPECT_GT(w, 300) << im.name;
+    EXPECT_GT(h, 300) << im.name;
+    if (im.name == "figure1.png" || im.name == "time-by-class.png") {
+      EXPECT_EQ(w, LinePlot{}.width) << im.name;
+      EXPECT_EQ(h, LinePlot{}.height) << im.name;
+    }
+    // report.md shows or lists every picture.
+    EXPECT_NE(result_->markdown.find("(" + im.name + ")"), std::string::npos) << im.name;
+  }
+}
+
+TEST_F(ThreeCycles, HtmlEmbedsEveryPictureAndFetchesNothing) {
+  const std::string html = read_file((*dir_ / "report.html").string());
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  for (const ReportImage& im : result_->images) {
+    if (result_->markdown.find("](" + im.name + ")") == std::string::npos) continue;
+    const std::string uri = "data:image/png;base64," + base64(read_file((*dir_ / im.name).string()));
+    EXPECT_NE(html.find(uri), std::string::npos) << im.name << " is not inline";
+  }
+  std::size_t at = 0, sources = 0;
+  while ((at = html.find("src=\"", at)) != std::string::npos) {
+    EXPECT_EQ(html.compare(at + 5, 11, "data:image/"), 0) << html.substr(at, 60);
+    ++sources, ++at;
+  }
+  EXPECT_GE(sources, 8u);
+  for (const char* external : {"http://", "https://", "<link", "<script", "@import"})
+    EXPECT_EQ(html.find(external), std::string::npos) << external;
+  EXPECT_NE(html.find("<table>"), std::string::npos);
+}
+
+// The neighbour runs' E1/E2 and machine time per cycle (Figure 1's table) and
+// the time table's mean and total, against traces/problem1.trace and problem2.trace.
+TEST_F(ThreeCycles, NeighbourTablesMatchTheTraces) {
+  const std::string& md = result_->markdown;
+  for (const auto& [scene, column] : {std::pair<std::string, int>{"problem1", 0}, {"problem2", 3}}) {
+    const sim::Trace trace = sim::read_trace_file(home_path("traces/" + scene + ".trace"));
+    ASSERT_EQ(trace.profile, "maniac");
+    double sum = 0;
+    for (int cycle = 1; cycle <= 3; ++cycle) {
+      const sim::TraceLine& t = trace.lines.at(static_cast<std::size_t>(cycle));
+      ASSERT_EQ(t.cycle, cycle);
+      const std::vector<std::string> cells = cells_of(table_row(md, fmt::format("| {} | ", cycle)));
+      ASSERT_GE(cells.size(), 7u) << "no row for cycle " << cycle;
+      // | cycle | p1 emulator | p1 double | p1 time | p2 emulator | p2 double | p2 time |
+      const double e1 = std::ldexp(to_fraction(t.e1), 18), e2 = std::ldexp(to_fraction(t.e2), 18);
+      EXPECT_EQ(std::stod(cells[static_cast<std::size_t>(1 + column)]), std::stod(fmt::format("{:.6f}", e1 / e2))) << scene << " " << cycle;
+      EXPECT_EQ(std::stod(cells[static_cast<std::size_t>(3 + column)]), std::stod(three(static_cast<double>(t.time) / 1e9)))
+          << scene << " " << cycle;
+      sum += static_cast<double>(t.time);
+    }
+    const std::string row = table_row(md, "| neighbour | " + scene + " | maniac |");
+    ASSERT_FALSE(row.empty()) << scene;
+    EXPECT_NE(row.find(fmt::format("| {:.3f} |", sum / 3 / 60e9)), std::string::npos) << row;
+    EXPECT_NE(row.find(fmt::format("| {:.1f} |", sum / 60e9)), std::string::npos) << row;
+  }
+}
+
+// The Jacobian run's cycle 1 (the "Where the time goes" total) and its time
+// table row against the trace of the same run. Not traces/jacobian.trace: the
+// Jacobian program's cycles depend on the run's length (the 100-cycle run's
+// cycle 1 takes 117,360 orders, a 3-cycle run's 117,063), so the report on 3
+// cycles is checked against the trace `maniac compare --write-trace` makes of
+// a 3-cycle run; the 100-cycle file is checked by the default run (docs/results.md).
+TEST_F(ThreeCycles, JacobianTablesMatchItsTrace) {
+  const sim::Scene scene = sim::load_scene(sim::resolve_scene_path("jacobian"));
+  const sim::Trace trace = sim::make_trace(sim::compare_jacobian(scene, "maniac", 3));
+  ASSERT_EQ(trace.lines.size(), 3u);
+  ASSERT_EQ(trace.lines.front().cycle, 1);
+  const std::vector<std::string> head = cells_of(table_row(result_->markdown, "| class |"));
+  const std::vector<std::string> total = cells_of(table_row(result_->markdown, "| total |"));
+  std::size_t column = 0;
+  for (std::size_t i = 0; i < head.size(); ++i)
+    if (head[i] == " jacobian (maniac) ") column = i;
+  ASSERT_GT(column, 0u);
+  ASSERT_LT(column, total.size());
+  EXPECT_EQ(std::stod(total[column]), std::stod(three(static_cast<double>(trace.lines.front().time) / 1e9)));
+  double sum = 0;
+  for (const sim::TraceLine& t : trace.lines) sum += static_cast<double>(t.time);
+  const std::string row = table_row(result_->markdown, "| jacobian | jacobian | maniac |");
+  EXPECT_NE(row.find(fmt::format("| {:.3f} |", sum / 3 / 60e9)), std::string::npos) << row;
+}
+
+TEST(Report, AFailedRunLeavesNoFiles) {
+  const fs::path dir = scratch("failed");
+  ReportOptions o;
+  o.out = dir.string();
+  o.cycles = 2;
+  o.profile = "no-such-profile";
+  EXPECT_ANY_THROW(make_report(o));
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(Report, AnInterruptedRunLeavesNoFiles) {
+  const fs::path dir = scratch("interrupted");
   ReportOptions o;
   o.out = dir.string();
   o.cycles = 3;
-  int progress_calls = 0;
-  o.progress = [&](int, int, const std::string&) { ++progress_calls; };
-  const ReportResult r = make_report(o);
-  EXPECT_EQ(progress_calls, 6);  // 3 scenes x 2 profiles
-  EXPECT_EQ(r.differing_words, 0u);
-  EXPECT_FALSE(r.stopped);
-  for (const char* name : {"report.md", "figure1.png", "time-by-class.png"}) {
-    ASSERT_TRUE(fs::exists(dir / name)) << name;
-    EXPECT_GT(fs::file_size(dir / name), 100u) << name;
-  }
-  for (const char* name : {"figure1.png", "time-by-class.png"}) {
-    const std::string png = read_file((dir / name).string());
-    ASSERT_GE(png.size(), 8u);
-    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << name;
-  }
-  const std::string md = read_file((dir / "report.md").string());
-  EXPECT_EQ(md, r.markdown);
-  // No temporary files left behind.
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string f = e.path().filename().string();
-    EXPECT_TRUE(f == "report.md" || f == "figure1.png" || f == "time-by-class.png") << f;
-  }
-
-  // The E1/E2 table's machine time of problem 1, cycles 1-3, against the trace.
-  const sim::Trace trace = sim::read_trace_file(home_path("traces/problem1.trace"));
-  ASSERT_EQ(trace.profile, "maniac");
-  double sum = 0;
-  for (int cycle = 1; cycle <= 3; ++cycle) {
-    const sim::TraceLine& t = trace.lines.at(static_cast<std::size_t>(cycle));
-    ASSERT_EQ(t.cycle, cycle);
-    const std::string row = table_row(md, fmt::format("| {} | ", cycle));
-    ASSERT_FALSE(row.empty()) << "no row for cycle " << cycle;
-    // | cycle | p1 emulator | p1 double | p1 time | ...
-    std::vector<std::string> cells;
-    std::istringstream in(row.substr(1));
-    for (std::string cell; std::getline(in, cell, '|');) cells.push_back(cell);
-    ASSERT_GE(cells.size(), 7u);
-    EXPECT_EQ(std::stod(cells[3]), std::stod(fmt::format("{:.3f}", static_cast<double>(t.time) / 1e9))) << row;
-    sum += static_cast<double>(t.time);
-  }
-  // The time table: the mean of cycles 1-3 in minutes, and their total.
-  const std::string row = table_row(md, "| neighbour | problem1 | maniac |");
-  ASSERT_FALSE(row.empty());
-  EXPECT_NE(row.find(fmt::format("| {:.3f} |", sum / 3 / 60e9)), std::string::npos) << row;
-  EXPECT_NE(row.find(fmt::format("| {:.1f} |", sum / 60e9)), std::string::npos) << row;
-  fs::remove_all(dir);
+  o.profile = "maniac";
+  int calls = 0;
+  o.progress = [&](double share, const std::string&) {
+    ++calls;
+    if (share > 0.3) throw std::runtime_error("interrupted");
+  };
+  EXPECT_THROW(make_report(o), std::runtime_error);
+  EXPECT_GT(calls, 0);
+  EXPECT_FALSE(fs::exists(dir));
 }
 
-TEST(Plot, NiceTicks) {
+TEST(Report, AnUnwritableFolderIsAnError) {
+  const fs::path file = scratch("file");
+  write_file_atomically(file.string(), "not a folder");
+  ReportOptions o;
+  o.out = (file / "out").string();
+  o.cycles = 1;
+  o.profile = "maniac";
+  EXPECT_ANY_THROW(make_report(o));
+  EXPECT_EQ(read_file(file.string()), "not a folder");
+  fs::remove(file);
+}
+
+TEST(Html, TablesCodeAndPictures) {
+  const std::string md = "# Title\n\nSome **bold** and `code` & <less>.\n\n| a | b |\n|---|---:|\n| 1 | 2 |\n\n    180 s = x\n\n![A picture](p.png)\n";
+  const std::string html = markdown_to_html(md, {{"p.png", "PNG"}}, "t");
+  EXPECT_NE(html.find("<h1>Title</h1>"), std::string::npos);
+  EXPECT_NE(html.find("<strong>bold</strong>"), std::string::npos);
+  EXPECT_NE(html.find("<code>code</code> &amp; &lt;less&gt;."), std::string::npos);
+  EXPECT_NE(html.find("<tr><th>a</th><th class=\"r\">b</th></tr>"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>1</td><td class=\"r\">2</td></tr>"), std::string::npos);
+  EXPECT_NE(html.find("<pre>180 s = x\n</pre>"), std::string::npos);
+  EXPECT_NE(html.find("src=\"data:image/png;base64,UE5H\""), std::string::npos);
+  EXPECT_NE(html.find("<figcaption>A picture</figcaption>"), std::string::npos);
+  EXPECT_THROW(markdown_to_html("![x](missing.png)\n", {}, "t"), std::runtime_error);
+  EXPECT_EQ(base64("M"), "TQ==");
+  EXPECT_EQ(base64("Ma"), "TWE=");
+  EXPECT_EQ(base64("Man"), "TWFu");
+}
+
+TEST(Plot, NiceTicksAndLogAxes) {
   const std::vector<double> t = nice_ticks(0, 1);
   ASSERT_FALSE(t.empty());
   EXPECT_DOUBLE_EQ(t.front(), 0);
   EXPECT_DOUBLE_EQ(t.back(), 1);
-  const std::string png = render_png(LinePlot{"t", "x", "y", {Series{"s", {0, 1, 2}, {1, 3, 2}, palette(0), false}}});
-  EXPECT_EQ(png.substr(0, 4), std::string("\x89PNG", 4));
+  LinePlot p{"t", "x", "y", {Series{"s", {0, 1, 2}, {0, 1e-6, 2e-3}, palette(0), false}}};
+  EXPECT_EQ(png_size(render_png(p)), std::make_pair(p.width, p.height));
+  p.log_y = true;
+  EXPECT_EQ(png_size(render_png(p)), std::make_pair(p.width, p.height));
 }
 
 }  // namespace

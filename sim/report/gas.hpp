@@ -1,0 +1,25 @@
+// Pictures of the gas: a row of panels, one per chosen cycle, each with the
+// vessel's walls, the outline of the gas at the start (the surface with its
+// triangular prominence), the points coloured by speed on one scale for the
+// whole row, and for the Jacobian method its mesh with the tangled cells
+// (J <= 0) filled. Drawn with cairo.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/report/runs.hpp"
+
+namespace maniac::report {
+
+struct GasPicture {
+  std::string title;
+  int width = 0, height = 0;  // of the PNG, set by render_gas
+  int tangled_cells = 0;      // in the panels, all together
+  std::string png;
+};
+
+// Panels of `snapshots` (the mesh drawn when the scene's method is jacobian).
+GasPicture render_gas(const sim::Scene& scene, const std::vector<Snapshot>& snapshots, const std::string& title);
+
+}  // namespace maniac::report
