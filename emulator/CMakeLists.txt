@@ -14,6 +14,7 @@ add_library(maniac_emulator STATIC
   drum.cpp
   read_around.cpp
   machine.cpp
+  order_loop.cpp
   state.cpp
   trace.cpp
   run_report.cpp

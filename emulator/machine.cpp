@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <bit>
 #include <limits>
 #include <stdexcept>
 
@@ -106,6 +105,18 @@ void Machine::set_profile(Profile p) {
   if (drum.words.size() != p.drum_words) drum.words.resize(p.drum_words, 0);
   for (std::uint32_t s = 0; s <= kSlots; ++s) fold(s);  // under the profile that charged it
   profile_ = std::move(p);
+  for (unsigned code = 0; code < decoding_.size(); ++code) {
+    const OrderInfo* info = order_info(code);
+    if (info == nullptr || info->operand == Operand::Character) {
+      decoding_[code] = {0, 0, static_cast<std::uint8_t>(TimeClass::Halt), kElsewhere};
+      continue;
+    }
+    const bool shift = info->time_class == TimeClass::Shift;
+    const bool memory_operand = info->operand == Operand::Memory || info->operand == Operand::JumpTarget;
+    decoding_[code] = {static_cast<std::uint32_t>(order_time(profile_, info->op, 0)),
+                       static_cast<std::uint32_t>(shift ? profile_.shift_per_place : 0),
+                       static_cast<std::uint8_t>(info->time_class), memory_operand ? kMemoryOperand : kPlain};
+  }
   read_around = read_around.restarted(profile_);
   for (std::uint32_t s = 0; s <= kSlots; ++s) {
     if (slots_[s].op == kBuffered) {  // the right order already fetched stays; only its time changes
@@ -120,6 +131,12 @@ void Machine::load(const Image& image) {
   memory = image.words;
   reset();
   control = 2 * image.start_word + (image.start_right ? 1 : 0);
+  // Starting at a right order still reads its word first (a jump there would
+  // pay the same fetch): charged here, as a fetch of the starting order.
+  if (image.start_right) {
+    clock = profile_.fetch;
+    folded_.push_back({control, slots_[control].time_class, 0, 0, profile_.fetch, 1});
+  }
 }
 
 void Machine::reset() {
@@ -141,18 +158,11 @@ void Machine::reset() {
   for (std::uint32_t s = 0; s <= kSlots; ++s) slots_[s] = decode(s);
 }
 
-Machine::Slot Machine::decode(std::uint32_t slot) const {
+Machine::Slot Machine::decode_elsewhere(std::uint32_t slot, Order o) const {
   const Nanoseconds fetch = (slot % 2 == 0) ? profile_.fetch : 0;
-  if (slot >= kSlots) return {0, 0, kRanOff, static_cast<std::uint8_t>(TimeClass::Halt)};
-  const Order o = order_at(memory[slot / 2], slot % 2 == 1);
   const OrderInfo* info = order_info(o.code);
-  const auto stop_slot = [&](std::uint8_t pseudo) {
-    return Slot{static_cast<std::uint32_t>(fetch), o.address, pseudo, static_cast<std::uint8_t>(TimeClass::Halt)};
-  };
-  if (info == nullptr) return stop_slot(kIllegal);
-  if ((info->operand == Operand::Memory || info->operand == Operand::JumpTarget) && o.address >= kMemoryWords)
-    return stop_slot(kBadAddress);
-  if (info->operand == Operand::Character && !charset::valid(o.address)) return stop_slot(kIllegal);
+  if (info == nullptr || (info->operand == Operand::Character && !charset::valid(o.address)))
+    return {static_cast<std::uint32_t>(fetch), o.address, kIllegal, static_cast<std::uint8_t>(TimeClass::Halt)};
   return {static_cast<std::uint32_t>(order_time(profile_, info->op, o.address) + fetch), o.address, o.code,
           static_cast<std::uint8_t>(info->time_class)};
 }
@@ -180,41 +190,18 @@ void Machine::fold(std::uint32_t slot) {
   extra_time_[slot] = 0;
 }
 
-void Machine::redecode(std::uint32_t slot) {
-  const Slot fresh = decode(slot);
-  if (fresh.cost != slots_[slot].cost || fresh.time_class != slots_[slot].time_class) fold(slot);
-  slots_[slot] = fresh;
-}
-
-// A word was written. Its orders are decoded again when next executed. The
-// right order of the word being executed is already in the control register
-// (IAS-family machines fetched both orders at once), so when the left order
-// rewrites its own word, the old right order still runs this once.
-void Machine::invalidate(std::uint32_t address) {
-  slots_[2 * address].op = kStale;
-  if (control == 2 * address) {
-    if (slots_[2 * address + 1].op != kBuffered && slots_[2 * address + 1].op != kStale) {
-      buffered_op_[2 * address + 1] = slots_[2 * address + 1].op;
-      slots_[2 * address + 1].op = kBuffered;
-    }
-  } else {
-    slots_[2 * address + 1].op = kStale;
-  }
-}
-
 void Machine::write(std::uint32_t address, Word w) {
   memory[address] = wrap(w);
-  const std::uint32_t saved = control;
-  control = kSlots;  // not executing: no order is buffered
-  invalidate(address);
-  control = saved;
+  invalidate(address, kSlots);  // not executing: no order is buffered
 }
 
 bool Machine::apply_read_around(std::uint32_t address, Stop& stop) {
   const auto failure = read_around.access(address, clock, pending_errors_);
   for (const BitError& e : pending_errors_) {
     memory[e.address] = from_bits(bits(memory[e.address]) ^ (std::uint64_t{1} << (kWordBits - 1 - e.bit)));
-    invalidate(e.address);
+    invalidate(e.address, control);
+    // A lost bit changes the word as a store would: hooks that watch for new code see it.
+    if (instruments.on_access) instruments.on_access(e.address, true);
   }
   pending_errors_.clear();
   if (!failure) return false;
@@ -231,7 +218,6 @@ bool Machine::apply_read_around(std::uint32_t address, Stop& stop) {
   }
 }
 
-template <bool kInstrumented>
 bool Machine::operand_access(std::uint32_t address, bool write, Stop& stop) {
   if (instruments.on_access) instruments.on_access(address, write);
   bool stopping = false;
@@ -242,342 +228,6 @@ bool Machine::operand_access(std::uint32_t address, bool write, Stop& stop) {
   if (read_around.policy() != ReadAroundPolicy::Off && apply_read_around(address, stop)) stopping = true;
   return stopping;
 }
-
-Stop Machine::run(const RunLimits& limits) {
-  resume_past_breakpoint_ = true;
-  if (needs_instrumented_loop()) return execute<true>(limits);
-  // The fast loop checks only its budgets, so it runs in chunks and an
-  // interrupt (Ctrl-C) is seen between them: a few milliseconds of host time.
-  constexpr std::uint64_t kChunk = std::uint64_t{1} << 22;
-  const std::uint64_t end_orders = limits.max_orders ? orders + limits.max_orders : 0;
-  const Nanoseconds end_time = limits.max_time ? clock + limits.max_time : 0;
-  for (;;) {
-    std::uint64_t chunk = kChunk;
-    if (end_orders) chunk = std::min(chunk, end_orders - orders);
-    const Stop stop = execute<false>({chunk, end_time ? end_time - clock : 0});
-    if (stop.reason != StopReason::OrderLimit || (end_orders && orders >= end_orders)) return stop;
-    if (end_time && clock >= end_time) return {StopReason::TimeLimit, control, {}};
-    if (interrupt) {
-      interrupt = false;
-      return {StopReason::Interrupted, control, {}};
-    }
-  }
-}
-
-Stop Machine::step(std::uint64_t n) {
-  resume_past_breakpoint_ = true;
-  return execute<true>({n, 0});
-}
-
-template <bool kInstrumented>
-Stop Machine::execute(const RunLimits& limits) {
-  const std::uint64_t order_limit =
-      limits.max_orders ? orders + limits.max_orders : std::numeric_limits<std::uint64_t>::max();
-  const Nanoseconds time_limit = limits.max_time ? clock + limits.max_time : std::numeric_limits<Nanoseconds>::max();
-  const Profile& p = profile_;
-  Word* const m = memory.data();
-
-  Word A = a, R = r;
-  std::uint32_t pc = control;
-  Nanoseconds t = clock;
-  std::uint64_t n = orders;
-  Stop stop;
-  Stop late;               // a watchpoint or read-around stop, taken once the order is done
-  // A run that resumes at a right order goes on with the word already fetched,
-  // exactly as if it had never stopped; a left order always fetches.
-  bool fetch_pending = false;
-
-  // The instrumented loop keeps the members current, for hooks that look at them.
-  const auto sync = [&] { a = A; r = R; control = pc; clock = t; orders = n; };
-  const auto access = [&](std::uint32_t address, bool write) {
-    if constexpr (kInstrumented) {
-      sync();
-      if (operand_access<true>(address, write, late)) late.slot = pc;
-    }
-  };
-  const auto note_overflow = [&]() {
-    overflow = true;
-    ++overflows;
-    return stop_on_overflow;
-  };
-
-  for (;;) {
-    if constexpr (kInstrumented) {
-      if (interrupt) {
-        interrupt = false;
-        stop = {StopReason::Interrupted, pc, {}};
-        break;
-      }
-      if (!resume_past_breakpoint_ && instruments.breakpoints.test(pc)) {
-        stop = {StopReason::Breakpoint, pc, {}};
-        break;
-      }
-      resume_past_breakpoint_ = false;
-      sync();
-      if (instruments.before_order) instruments.before_order(pc);
-      if (pc < kSlots && (pc % 2 == 0 || fetch_pending) && read_around.policy() != ReadAroundPolicy::Off) {
-        if (apply_read_around(pc / 2, late)) late.slot = pc;
-      }
-      fetch_pending = false;
-    }
-    Slot s = slots_[pc];
-  dispatch:
-    // Charge the order's time before it runs: drum and device waits start after it.
-    const auto charge = [&] {
-      t += s.cost;
-      ++executions_[pc];
-    };
-    const auto charge_extra = [&](Nanoseconds extra) {
-      t += extra;
-      extra_time_[pc] += extra;
-    };
-    const auto jump = [&](std::uint32_t target) {
-      if constexpr (kInstrumented) {
-        if (instruments.record_jumps) jump_sources[jump_count++ % jump_sources.size()] = pc;
-        fetch_pending = true;
-      }
-      if (target % 2 == 1) charge_extra(p.fetch);  // the target's word must be fetched
-      pc = target;
-    };
-    const std::uint32_t x = s.address;
-    switch (s.op) {
-      case static_cast<std::uint8_t>(Op::Halt):
-        charge();
-        stop = {StopReason::Halt, pc, {}};
-        ++pc;
-        ++n;
-        goto stopped;
-      case static_cast<std::uint8_t>(Op::Load):
-        charge(); access(x, false); A = m[x]; ++pc; break;
-      case static_cast<std::uint8_t>(Op::LoadNeg): {
-        charge(); access(x, false);
-        const Wrapped v = arith::neg(m[x]);
-        A = v.value;
-        if (v.overflow && note_overflow()) goto overflowed;
-        ++pc; break;
-      }
-      case static_cast<std::uint8_t>(Op::LoadAbs): {
-        charge(); access(x, false);
-        const Wrapped v = arith::abs(m[x]);
-        A = v.value;
-        if (v.overflow && note_overflow()) goto overflowed;
-        ++pc; break;
-      }
-      case static_cast<std::uint8_t>(Op::LoadNegAbs): {
-        charge(); access(x, false);
-        A = m[x] < 0 ? m[x] : -m[x];  // -|x| always fits
-        ++pc; break;
-      }
-      case static_cast<std::uint8_t>(Op::Add): {
-        charge(); access(x, false);
-        const Wrapped v = arith::add(A, m[x]);
-        A = v.value;
-        if (v.overflow && note_overflow()) goto overflowed;
-        ++pc; break;
-      }
-      case static_cast<std::uint8_t>(Op::Sub): {
-        charge(); access(x, false);
-        const Wrapped v = arith::sub(A, m[x]);
-        A = v.value;
-        if (v.overflow && note_overflow()) goto overflowed;
-        ++pc; break;
-      }
-      case static_cast<std::uint8_t>(Op::AddAbs): {
-        charge(); access(x, false);
-        const Wrapped v = arith::add(A, m[x] < 0 ? -m[x] : m[x]);  // |-1| = 1 is exact in the 64-bit sum
-        A = v.value;
-        if (v.overflow && note_overflow()) goto overflowed;
-        ++pc; break;
-      }
-      case static_cast<std::uint8_t>(Op::SubAbs): {
-        charge(); access(x, false);
-        const Wrapped v = arith::sub(A, m[x] < 0 ? -m[x] : m[x]);
-        A = v.value;
-        if (v.overflow && note_overflow()) goto overflowed;
-        ++pc; break;
-      }
-      case static_cast<std::uint8_t>(Op::LoadR):
-        charge(); access(x, false); R = m[x]; ++pc; break;
-      case static_cast<std::uint8_t>(Op::RToA):
-        charge(); A = R; ++pc; break;
-      case static_cast<std::uint8_t>(Op::Mul): {
-        charge(); access(x, false);
-        if (p.multiply_per_one_bit != 0) {
-          const std::uint64_t magnitude = static_cast<std::uint64_t>(R < 0 ? -R : R) & ((std::uint64_t{1} << kFractionBits) - 1);
-          charge_extra(std::popcount(magnitude) * p.multiply_per_one_bit);
-        }
-        const arith::Product v = arith::mul(m[x], R);
-        A = v.high;
-        R = v.low;
-        if (v.overflow && note_overflow()) goto overflowed;
-        ++pc; break;
-      }
-      case static_cast<std::uint8_t>(Op::Div): {
-        charge(); access(x, false);
-        const arith::Quotient v = arith::div(A, m[x]);
-        if (v.check) {
-          stop = {StopReason::DivideCheck, pc,
-                  m[x] == 0 ? std::string("division by zero")
-                            : fmt::format("quotient of {} / {} does not fit", octal_word(A), octal_word(m[x]))};
-          ++n;
-          goto stopped;
-        }
-        R = v.quotient;
-        A = v.remainder;
-        ++pc; break;
-      }
-      case static_cast<std::uint8_t>(Op::JumpLeft):
-        charge(); jump(2 * x); break;
-      case static_cast<std::uint8_t>(Op::JumpRight):
-        charge(); jump(2 * x + 1); break;
-      case static_cast<std::uint8_t>(Op::JumpPlusLeft):
-        charge();
-        if (A >= 0) jump(2 * x); else ++pc;
-        break;
-      case static_cast<std::uint8_t>(Op::JumpPlusRight):
-        charge();
-        if (A >= 0) jump(2 * x + 1); else ++pc;
-        break;
-      case static_cast<std::uint8_t>(Op::Store):
-        charge(); access(x, true);
-        m[x] = A;
-        control = pc;
-        invalidate(x);
-        ++pc; break;
-      case static_cast<std::uint8_t>(Op::StoreAddrLeft):
-      case static_cast<std::uint8_t>(Op::StoreAddrRight):
-        charge(); access(x, true);
-        m[x] = with_address(m[x], s.op == static_cast<std::uint8_t>(Op::StoreAddrRight), static_cast<std::uint32_t>(bits(A)));
-        control = pc;
-        invalidate(x);
-        ++pc; break;
-      case static_cast<std::uint8_t>(Op::ShiftLeft): {
-        charge();
-        const Wrapped v = arith::shift_left(A, x);
-        A = v.value;
-        if (v.overflow && note_overflow()) goto overflowed;
-        ++pc; break;
-      }
-      case static_cast<std::uint8_t>(Op::ShiftRight):
-        charge(); A = arith::shift_right(A, x); ++pc; break;
-      case static_cast<std::uint8_t>(Op::DrumRead):
-      case static_cast<std::uint8_t>(Op::DrumWrite): {
-        charge();
-        const std::uint64_t control_word = bits(A);
-        const auto count = static_cast<std::uint32_t>((control_word >> kOrderBits) & kAddressMask);
-        const auto drum_address = static_cast<std::uint32_t>(control_word & kOrderMask);
-        const bool reading = s.op == static_cast<std::uint8_t>(Op::DrumRead);
-        if (x + count > kMemoryWords) {
-          stop = {StopReason::AddressOutOfRange, pc,
-                  fmt::format("drum transfer of {} words at {:04o} runs past the end of memory", count, x)};
-          ++n;
-          goto stopped;
-        }
-        if (std::uint64_t{drum_address} + count > drum.words.size()) {
-          stop = {StopReason::DrumAddressOutOfRange, pc,
-                  fmt::format("drum words {:o}-{:o} beyond the drum's {} words", drum_address,
-                              drum_address + count - 1, drum.words.size())};
-          ++n;
-          goto stopped;
-        }
-        if (count > 0) {
-          charge_extra(Drum::latency(p, drum_address, t) + static_cast<Nanoseconds>(count) * p.drum_word);
-          control = pc;
-          for (std::uint32_t i = 0; i < count; ++i) {
-            access(x + i, reading);
-            if (reading) {
-              m[x + i] = drum.words[drum_address + i];
-              invalidate(x + i);
-            } else {
-              drum.words[drum_address + i] = m[x + i];
-            }
-          }
-        }
-        ++pc; break;
-      }
-      case static_cast<std::uint8_t>(Op::TapeRead):
-        if (tape.at_end()) {
-          stop = {StopReason::TapeEnd, pc, fmt::format("the tape's {} words are all read", tape.words.size())};
-          goto stopped;  // not executed: load more tape and continue
-        }
-        charge(); access(x, true);
-        m[x] = tape.words[tape.position++];
-        control = pc;
-        invalidate(x);
-        ++pc; break;
-      case static_cast<std::uint8_t>(Op::PrintWord):
-        charge(); access(x, false);
-        printer.output += octal_word(m[x]);
-        ++pc; break;
-      case static_cast<std::uint8_t>(Op::PrintChar):
-        charge();
-        printer.output += charset::character(x);
-        ++pc; break;
-      case kStale:
-        redecode(pc);
-        // Entering a left order fetches its pair: the right order that will
-        // run after it is the one in memory now, even if a store made it stale
-        // earlier (a later store by this left order must not replace it).
-        if (pc % 2 == 0 && (slots_[pc + 1].op == kStale || slots_[pc + 1].op == kBuffered)) redecode(pc + 1);
-        s = slots_[pc];
-        goto dispatch;
-      case kBuffered:
-        s.op = buffered_op_[pc];
-        slots_[pc].op = kStale;
-        goto dispatch;
-      case kBadAddress: {
-        charge();
-        const Order o = order_at(m[pc / 2], pc % 2 == 1);
-        stop = {StopReason::AddressOutOfRange, pc,
-                fmt::format("{} {:04o}: address beyond the {} words of memory", kOrders[o.code].mnemonic, o.address,
-                            kMemoryWords)};
-        ++n;
-        goto stopped;
-      }
-      case kRanOff:
-        stop = {StopReason::AddressOutOfRange, pc, "control ran past the last word of memory (1777)"};
-        goto stopped;
-      case kIllegal:
-      default: {
-        charge();
-        const Order o = order_at(m[pc / 2], pc % 2 == 1);
-        stop = {StopReason::IllegalOrder, pc,
-                order_info(o.code) == nullptr
-                    ? fmt::format("operation code {:03o} is not in the order code", o.code)
-                    : fmt::format("character code {} is not on the printer", o.address)};
-        ++n;
-        goto stopped;
-      }
-    }
-    ++n;
-    if constexpr (kInstrumented) {
-      if (late.reason != StopReason::None) {
-        stop = late;
-        break;
-      }
-    }
-    if (n >= order_limit) {
-      stop = {StopReason::OrderLimit, pc, {}};
-      break;
-    }
-    if (t >= time_limit) {
-      stop = {StopReason::TimeLimit, pc, {}};
-      break;
-    }
-    continue;
-  overflowed:
-    stop = {StopReason::Overflow, pc, "the result left the word (-1 <= x < 1)"};
-    ++pc;  // the order is done; continuing goes on after it
-    ++n;
-    break;
-  }
-stopped:
-  sync();
-  return stop;
-}
-
-template Stop Machine::execute<true>(const RunLimits&);
-template Stop Machine::execute<false>(const RunLimits&);
 
 Breakdown Machine::breakdown() const {
   Breakdown b;

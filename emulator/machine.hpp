@@ -146,12 +146,49 @@ class Machine {
 
   template <bool kInstrumented>
   Stop execute(const RunLimits& limits);
-  Slot decode(std::uint32_t slot) const;
-  void invalidate(std::uint32_t address);
+  // Decoding a slot: inline, since every store into code is paid for by a
+  // decode when the order next runs. Codes outside the order code and printer
+  // characters take decode_elsewhere.
+  Slot decode(std::uint32_t slot) const {
+    constexpr auto kHaltClass = static_cast<std::uint8_t>(TimeClass::Halt);
+    if (slot >= kSlots) return {0, 0, kRanOff, kHaltClass};
+    const auto fetch = static_cast<std::uint32_t>(slot % 2 == 0 ? profile_.fetch : 0);
+    const Order o = order_at(memory[slot / 2], slot % 2 == 1);
+    const Decoding& d = decoding_[o.code];
+    if (d.check == kMemoryOperand && o.address >= kMemoryWords) return {fetch, o.address, kBadAddress, kHaltClass};
+    if (d.check == kElsewhere) return decode_elsewhere(slot, o);
+    return {d.time + d.per_address * o.address + fetch, o.address, o.code, d.time_class};
+  }
+  Slot decode_elsewhere(std::uint32_t slot, Order o) const;
+  // What decoding needs of each operation code under the profile (set_profile
+  // fills it): order_time(op, address) = time + per_address * address.
+  static constexpr std::uint8_t kPlain = 0, kMemoryOperand = 1, kElsewhere = 2;
+  struct Decoding {
+    std::uint32_t time;
+    std::uint32_t per_address;  // a shift's time per place
+    std::uint8_t time_class;
+    std::uint8_t check;
+  };
+  std::array<Decoding, 256> decoding_{};
+  // A word was written. Its orders are decoded again when next executed. The
+  // right order of the word being executed is already in the control register
+  // (IAS-family machines fetched both orders at once), so when the left order
+  // rewrites its own word, the old right order still runs this once.
+  // `executing`: the slot running (kSlots: none). Inline: every store runs it.
+  void invalidate(std::uint32_t address, std::uint32_t executing) {
+    Slot& right = slots_[2 * address + 1];
+    slots_[2 * address].op = kStale;
+    if (executing != 2 * address) {
+      right.op = kStale;
+    } else if (right.op != kBuffered && right.op != kStale) {
+      buffered_op_[2 * address + 1] = right.op;
+      right.op = kBuffered;
+    }
+  }
   void fold(std::uint32_t slot);  // move a slot's counts into the ledger before its cost changes
-  void redecode(std::uint32_t slot);
-  template <bool kInstrumented>
   bool operand_access(std::uint32_t address, bool write, Stop& stop);
+  // The stop, explained from the state it left (drum_transfer: an address stop of a drum order).
+  Stop stop_detail(StopReason reason, std::uint32_t slot, bool drum_transfer) const;
   bool apply_read_around(std::uint32_t address, Stop& stop);
 
   Profile profile_;
@@ -176,6 +213,12 @@ class Machine {
                          Nanoseconds fetch);
   std::vector<Folded> folded_;
   std::vector<BitError> pending_errors_;
+  // The order loop's dispatch: what runs each operation and each slot (a
+  // label's address in the loop, or a handler's number under switch
+  // dispatch). Filled as each run starts; kept up to date by the fast loop.
+  std::array<std::uintptr_t, 256> handle_of_op_{};
+  std::array<std::uintptr_t, kSlots + 1> handles_{};
+  std::uint64_t budget_end_ = 0;  // the order count at which the loop's current budget runs out
   bool resume_past_breakpoint_ = false;
 };
 

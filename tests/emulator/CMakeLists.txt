@@ -16,7 +16,7 @@ target_link_libraries(emulator_tests PRIVATE maniac_emulator gmpxx gmp)
 add_executable(make_order_cases make_order_cases.cpp)
 target_link_libraries(make_order_cases PRIVATE maniac_emulator gmpxx gmp)
 
-maniac_test(machine_state_tests state_test.cpp formats_test.cpp profile_test.cpp)
+maniac_test(machine_state_tests state_test.cpp formats_test.cpp profile_test.cpp machine_test.cpp)
 target_link_libraries(machine_state_tests PRIVATE maniac_emulator)
 
 maniac_test(monitor_tests monitor_test.cpp)
@@ -27,6 +27,9 @@ if(MANIAC_BENCHMARKS)
   # Emulated orders per host second (docs/performance.md); not a ctest test.
   add_executable(bench_emulator bench_orders.cpp)
   target_link_libraries(bench_emulator PRIVATE maniac_emulator benchmark::benchmark)
+  # Switch, computed goto and tail calls on one small loop (docs/performance.md).
+  add_executable(bench_dispatch bench_dispatch.cpp)
+  target_link_libraries(bench_dispatch PRIVATE maniac_emulator benchmark::benchmark)
 endif()
 
 # `maniac run` as a user runs it: exit codes, messages, output files.

@@ -106,10 +106,14 @@ inline Image image_of(const std::map<unsigned, Word>& words, std::uint32_t start
   return im;
 }
 inline std::unique_ptr<Machine> machine(const Profile& p = ias()) { return std::make_unique<Machine>(p); }
+// A right start_slot is taken as a run resumed there, its word already
+// fetched (as after a stop), so one order's own time can be measured; an
+// image that starts at a right order pays that fetch when loaded.
 inline std::unique_ptr<Machine> load(const std::map<unsigned, Word>& words, std::uint32_t start_slot = 0,
                                      const Profile& p = ias()) {
   auto m = machine(p);
-  m->load(image_of(words, start_slot));
+  m->load(image_of(words, start_slot - start_slot % 2));
+  m->control = start_slot;
   return m;
 }
 inline Stop run_all(Machine& m, std::uint64_t max_orders = 50'000'000) { return m.run({max_orders, 0}); }

@@ -1,0 +1,49 @@
+// Two edges of the machine: a start at a right order, and bit errors that
+// read-around injects, which hooks must see as they see a store.
+#include <gtest/gtest.h>
+
+#include "tests/emulator/machine_fixture.hpp"
+
+namespace maniac::test {
+namespace {
+
+TEST(Machine, StartingAtARightOrderFetchesItsWord) {
+  // 0: LOAD 1 | HALT, entered at the right order.
+  auto m = machine();
+  m->load(image_of({{0, W(O(Op::Load, 1), O(Op::Halt))}, {1, 7}}, Rt(0)));
+  EXPECT_EQ(m->clock, ias().fetch);  // charged by the start itself
+  ASSERT_EQ(run_all(*m).reason, StopReason::Halt);
+  EXPECT_EQ(m->clock, ias().fetch + ias().halt);
+  EXPECT_EQ(m->orders, 1u);
+  const Breakdown b = m->breakdown();
+  EXPECT_EQ(b.fetches, 1u);
+  EXPECT_EQ(b.fetch_time, ias().fetch);
+  EXPECT_EQ(b.total(), m->clock);
+  EXPECT_EQ(b.slot_time[Rt(0)], ias().fetch + ias().halt);
+  // The same right order reached by a jump costs the same fetch.
+  auto j = load({{0, W(O(Op::Load, 1), O(Op::Halt))}, {1, 7}, {2, W(O(Op::JumpRight, 0))}}, L(2));
+  ASSERT_EQ(run_all(*j).reason, StopReason::Halt);
+  EXPECT_EQ(j->clock - (ias().fetch + ias().transfer), m->clock);
+  // A start at a left order charges nothing before its first order.
+  m->load(image_of({{0, W(O(Op::Halt))}}, L(0)));
+  EXPECT_EQ(m->clock, 0);
+}
+
+TEST(Machine, InjectedBitErrorsReachTheAccessHook) {
+  // 0: LOAD 1 | JMPL 0 forever: the program never writes, so until read-around
+  // flips a bit the hook sees no write; the order that meets the first error
+  // must report it (the flipped word may itself be code).
+  auto m = load({{0, W(O(Op::Load, 1), O(Op::JumpLeft, 0))}, {1, 7}}, L(0), maniac_profile());
+  m->read_around = ReadAround(m->profile(), ReadAroundPolicy::Inject, 1e-3, 7);
+  std::uint64_t writes = 0;
+  m->instruments.on_access = [&](std::uint32_t, bool write) { writes += write ? 1 : 0; };
+  while (m->read_around.injected() == 0 && m->orders < 100'000) {
+    m->step(1);
+    if (m->read_around.injected() == 0) ASSERT_EQ(writes, 0u);
+  }
+  ASSERT_GT(m->read_around.injected(), 0u);
+  EXPECT_GE(writes, m->read_around.injected());
+}
+
+}  // namespace
+}  // namespace maniac::test
