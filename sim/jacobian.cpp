@@ -42,7 +42,16 @@ JacobianRun::JacobianRun(const Scene& scene) : scene_(scene), geometry_(make_geo
     auto it = at.find({c, r});
     return it == at.end() ? -1 : it->second;
   };
-  // The site standing at lattice place (c, r): a point, a wall image of one, or none.
+  // Lattice places as make_lattice lays them out (the mesh's topology is the
+  // lattice's, whatever the points' own starting positions).
+  const double h = scene.spacing;
+  auto place_x = [&](int c) { return scene.axis() + h * (c + 0.5 - 0.5 * columns); };
+  auto place_y = [&](int r) { return scene.surface + h * (r + 0.5); };
+  // The site standing at lattice place (c, r): a point; at the first place
+  // beyond a mirror wall, the image of the point at the last place before it
+  // (the mirror gas's lattice, as the neighbour method's images); otherwise
+  // none (vacuum). A place inside the vessel is never an image place: a point
+  // that is not within a spacing of a wall gets no wall cell.
   auto site_at = [&](int c, int r) -> std::int32_t {
     bool mx = false, my = false;
     double ox = 0, oy = 0;
@@ -51,10 +60,12 @@ JacobianRun::JacobianRun(const Scene& scene) : scene_(scene), geometry_(make_geo
       const int rows = row_max - row_min + 1;
       r = ((r - row_min) % rows + rows) % rows + row_min;
     }
-    if (c == -1 && w.left == WallModel::Mirror) c = 0, mx = true, ox = 2 * scene.left;
-    else if (c == columns && w.right == WallModel::Mirror) c = columns - 1, mx = true, ox = 2 * scene.right;
-    if (r == row_min - 1 && w.bottom == WallModel::Mirror) r = row_min, my = true, oy = 2 * scene.bottom;
-    else if (r == row_max + 1 && w.top == WallModel::Mirror) r = row_max, my = true, oy = 2 * scene.top;
+    if (w.left == WallModel::Mirror && place_x(c) < scene.left && place_x(c + 1) > scene.left) ++c, mx = true, ox = 2 * scene.left;
+    else if (w.right == WallModel::Mirror && place_x(c) > scene.right && place_x(c - 1) < scene.right)
+      --c, mx = true, ox = 2 * scene.right;
+    if (w.bottom == WallModel::Mirror && place_y(r) < scene.bottom && place_y(r + 1) > scene.bottom)
+      ++r, my = true, oy = 2 * scene.bottom;
+    else if (w.top == WallModel::Mirror && place_y(r) > scene.top && place_y(r - 1) < scene.top) --r, my = true, oy = 2 * scene.top;
     const int j = real(c, r);
     if (j < 0) return -1;
     const int m = find_image(geometry_, mx, ox, my, oy);

@@ -9,6 +9,8 @@
 #include "emulator/devices.hpp"
 #include "emulator/machine.hpp"
 #include "emulator/profile.hpp"
+#include "sim/geometry.hpp"
+#include "sim/jacobian.hpp"
 #include "sim/programs/jacobian_program.hpp"
 
 namespace maniac::sim {
@@ -77,6 +79,41 @@ TEST(JacobianProgram, TapeRoundTrip) {
   for (std::size_t i = 0; i < L.drum.size(); ++i) ASSERT_EQ(t.words[kHeaderWords + i], L.drum[i]) << i;
 }
 
+// Like for like: the cell stream on the tape is JacobianRun's mesh, cell for
+// cell in the sim's order (corners and P0 J0), so a change to the sim's cells
+// reaches the program. No cell is larger than a lattice square: a wall cell
+// joins a point beside the wall to its image, never a distant one.
+TEST(JacobianProgram, TheTapeCarriesTheSimsCells) {
+  const Scene scene = default_scene();
+  const JacobianRun run(scene);
+  const Geometry g = make_geometry(scene);
+  const JacobianLayout L = jacobian_layout(scene, 1);
+  ASSERT_EQ(static_cast<std::size_t>(L.cells), run.cells().size());
+  Word square = 0;
+  ASSERT_TRUE(from_scaled(scene.pressure * scene.spacing * scene.spacing, kC, square));
+  std::size_t cp = static_cast<std::size_t>(L.cell0);
+  Word gw = L.header[kGw0];
+  std::size_t ci = 0;
+  while (gw != 0) {
+    const auto words = static_cast<std::size_t>((gw >> 20) & 07777);
+    for (std::size_t k = 0; k + 1 < words; k += 3, ++ci) {
+      ASSERT_LT(ci, run.cells().size());
+      const Cell& c = run.cells()[ci];
+      Word code[4];
+      for (int q = 0; q < 4; ++q) code[q] = g.point_of(c.corner[q]) + 256 * g.image_of(c.corner[q]);
+      EXPECT_EQ(L.drum[cp + k + 1], (code[0] << 20) + code[1]) << "cell " << ci;
+      EXPECT_EQ(L.drum[cp + k + 2], (code[2] << 20) + code[3]) << "cell " << ci;
+      Word c0 = 0;
+      ASSERT_TRUE(from_scaled(scene.pressure * c.initial_area, kC, c0));
+      EXPECT_EQ(L.drum[cp + k], c0) << "cell " << ci;
+      EXPECT_LE(L.drum[cp + k], square) << "cell " << ci;
+    }
+    gw = L.drum[cp + words - 1];
+    cp += words;
+  }
+  EXPECT_EQ(ci, run.cells().size());
+}
+
 TEST(JacobianProgram, PrintoutReadsBack) {
   const std::string text = "00000000000001 17777777777777\n00000000000002 00000000000003\n"
                            "00000000000004 00000000000005\n";
@@ -118,7 +155,7 @@ TEST(JacobianProgram, CellAreaPressureAndForcesMatchTheModel) {
   Bench b;
   std::size_t cp = static_cast<std::size_t>(b.layout.cell0);
   int cells = 0;
-  // The first groups: the mirror cells under the prominence's tip, its rows.
+  // The first groups: the prominence's rows from its tip up.
   while (cells < 24 && cp < b.layout.drum.size()) {
     const Word gw = cells == 0 ? b.layout.header[kGw0] : b.layout.drum[cp - 1];
     const auto count = static_cast<std::size_t>((gw >> 20) & 07777);
@@ -214,7 +251,7 @@ TEST(JacobianProgram, BitExactUnderTheManiacProfile) { expect_bit_exact("maniac"
 
 TEST(JacobianProgram, TanglingStopsProgramAndModelAtTheSameCycle) {
   Scene s = default_scene();
-  const JacobianRunResult r = run_jacobian(s, "ias", 100);  // the default mesh gives way near cycle 89
+  const JacobianRunResult r = run_jacobian(s, "ias", 100);  // the default mesh gives way at cycle 72
   EXPECT_EQ(r.stop.reason, StopReason::Halt);
   ASSERT_NE(r.printout.stop, 0) << "the program printed no stop line";
   EXPECT_FALSE(r.model_stop.empty());

@@ -314,12 +314,12 @@ TEST(NeighbourTrace, Problem1MatchesItsHundredCycles) { expect_trace("problem1")
 TEST(NeighbourTrace, Problem2MatchesItsHundredCycles) { expect_trace("problem2"); }
 
 // The Jacobian program's trace lives here too (traces/ is one place): its run
-// ends when the mesh tangles (cycle 89), so the trace has cycles up to 88.
+// ends when the mesh tangles (cycle 72), so the trace has cycles up to 71.
 TEST(JacobianTrace, MatchesItsRun) {
   const Trace golden = read_trace_file(home_path("traces/jacobian.trace"));
   const Scene s = load_scene(home_path("sim/scenes/jacobian.toml"));
   const ProgramComparison pc = compare_jacobian(s, golden.profile, s.cycles);
-  ASSERT_GE(pc.cycles.size(), 80u);
+  ASSERT_GE(pc.cycles.size(), 70u);
   EXPECT_EQ(compare_traces(golden, make_trace(pc)), "");
 }
 

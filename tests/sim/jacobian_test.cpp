@@ -3,10 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "emulator/home.hpp"
+#include "sim/geometry.hpp"
 #include "sim/simulation.hpp"
+#include "tests/sim/lattice_scene.hpp"
 
 namespace maniac::sim {
 namespace {
@@ -36,25 +39,7 @@ TEST(Jacobian, MassPerCellIsExactAndDensityFollowsArea) {
 }
 
 TEST(Jacobian, PeriodicLatticeAtRestFeelsNoForce) {
-  Scene s = parse_scene(R"(
-method = "jacobian"
-[vessel]
-left = -8.0
-right = 8.0
-bottom = -8.0
-top = 8.0
-[walls]
-left = "periodic"
-right = "periodic"
-bottom = "periodic"
-top = "periodic"
-[gas]
-surface = -8.0
-top = 8.0
-prominence_height = 0.0
-)",
-                        "periodic.toml");
-  JacobianRun run(s);
+  JacobianRun run(periodic_lattice_scene("jacobian"));
   EXPECT_EQ(run.cells().size(), 256u);
   for (int c = 0; c < 10; ++c) run.step();
   const State st = run.state();
@@ -62,6 +47,90 @@ prominence_height = 0.0
     ASSERT_EQ(st.fx[i], 0.0);
     ASSERT_EQ(st.fy[i], 0.0);
   }
+}
+
+// A mirror wall's cells join the points beside it to their images: no cell
+// spans more than two spacings (the image of a point less than a spacing from
+// the wall), and on the default vessel, whose walls lie half a spacing beyond
+// the lattice, every cell starts as one spacing square.
+TEST(Jacobian, CellsJoinLatticeNeighboursOnly) {
+  const Scene s = jacobian_scene();
+  const JacobianRun run(s);
+  const Geometry g = make_geometry(s);
+  const State st = run.state();
+  for (std::size_t ci = 0; ci < run.cells().size(); ++ci) {
+    const Cell& c = run.cells()[ci];
+    for (int k = 0; k < 4; ++k) {
+      const std::int32_t a = c.corner[k], b = c.corner[(k + 1) % 4];
+      const double side = std::hypot(site_x(g, st, a) - site_x(g, st, b), site_y(g, st, a) - site_y(g, st, b));
+      ASSERT_LE(side, 2 * s.spacing) << "cell " << ci << " side " << k;
+    }
+    ASSERT_EQ(c.initial_area, s.spacing * s.spacing) << "cell " << ci;
+  }
+}
+
+// Only a point within a spacing of a mirror wall is a corner of a cell with
+// an image corner; the prominence's tip (13.5 spacings above the floor) is not.
+TEST(Jacobian, OnlyPointsBesideAMirrorWallHaveWallCells) {
+  const Scene s = jacobian_scene();
+  const JacobianRun run(s);
+  const Geometry g = make_geometry(s);
+  const State st = run.state();
+  auto beside_a_wall = [&](std::size_t i) {
+    return st.x[i] - s.left < s.spacing || s.right - st.x[i] < s.spacing || st.y[i] - s.bottom < s.spacing ||
+           s.top - st.y[i] < s.spacing;
+  };
+  int wall_cells = 0;
+  for (const Cell& c : run.cells()) {
+    const bool wall = std::any_of(std::begin(c.corner), std::end(c.corner), [&](std::int32_t q) { return g.image_of(q) != 0; });
+    if (!wall) continue;
+    ++wall_cells;
+    EXPECT_EQ(c.gas_share, std::count_if(std::begin(c.corner), std::end(c.corner), [&](std::int32_t q) { return g.image_of(q) == 0; }) == 2 ? 0.5 : 0.25);
+    for (std::int32_t q : c.corner)
+      if (g.image_of(q) == 0) EXPECT_TRUE(beside_a_wall(static_cast<std::size_t>(g.point_of(q)))) << "point " << g.point_of(q);
+  }
+  // Each side: 14 cells between its 15 rows and 1 at the top corner; the top: 15. None at the floor.
+  EXPECT_EQ(wall_cells, 3 * 15);
+}
+
+// A mirror wall the gas has not reached changes nothing: with the floor (13.5
+// spacings below the prominence's tip) open instead of a mirror, the cells,
+// the point masses and the motion are the same, bit for bit. Likewise a top
+// wall raised above the gas (its points no longer beside it) and then opened.
+TEST(Jacobian, AWallFarFromTheGasChangesNothing) {
+  for (int which = 0; which < 2; ++which) {
+    Scene mirror = jacobian_scene();
+    if (which == 1) mirror.top = mirror.gas_top + 10.0;
+    Scene open = mirror;
+    (which == 0 ? open.walls.bottom : open.walls.top) = WallModel::Open;
+    JacobianRun a(mirror), b(open);
+    ASSERT_EQ(a.cells().size(), b.cells().size()) << which;
+    for (std::size_t ci = 0; ci < a.cells().size(); ++ci) ASSERT_EQ(a.cells()[ci].mass, b.cells()[ci].mass) << which;
+    ASSERT_EQ(a.point_mass(), b.point_mass()) << which;
+    for (int c = 0; c < 40; ++c) a.step(), b.step();
+    const State sa = a.state(), sb = b.state();
+    ASSERT_GT(*std::min_element(sa.y.begin(), sa.y.end()), mirror.bottom + 1.0) << "the gas stayed clear of the floor";
+    if (which == 1) ASSERT_LT(*std::max_element(sa.y.begin(), sa.y.end()), mirror.top - 1.0) << "and of the raised top";
+    EXPECT_EQ(sa.x, sb.x) << which;
+    EXPECT_EQ(sa.y, sb.y) << which;
+    EXPECT_EQ(sa.vy, sb.vy) << which;
+  }
+}
+
+// The prominence's tip carries only its own share of the gas: a quarter of
+// the one cell it is a corner of, like its mirror partner.
+TEST(Jacobian, TheTipWeighsAQuarterCell) {
+  const Scene s = jacobian_scene();
+  const JacobianRun run(s);
+  const State st = run.state();
+  const double lowest = *std::min_element(st.y.begin(), st.y.end());
+  int tips = 0;
+  for (std::size_t i = 0; i < st.size(); ++i)
+    if (st.y[i] == lowest) {
+      ++tips;
+      EXPECT_EQ(run.point_mass()[i], 0.25 * s.mass) << "point " << i;
+    }
+  EXPECT_EQ(tips, 2);
 }
 
 TEST(Jacobian, MomentumIsConservedWithoutWalls) {

@@ -13,6 +13,7 @@
 #include "sim/plan.hpp"
 #include "sim/scene.hpp"
 #include "sim/simulation.hpp"
+#include "tests/sim/lattice_scene.hpp"
 
 namespace maniac::sim {
 namespace {
@@ -21,24 +22,7 @@ Scene problem(const char* file) { return load_scene(home_path(std::string("sim/s
 
 // A perfect 16 x 16 lattice filling a periodic box.
 Scene periodic_lattice(double vx, double vy, TieRule ties) {
-  Scene s = parse_scene(R"(
-[vessel]
-left = -8.0
-right = 8.0
-bottom = -8.0
-top = 8.0
-[walls]
-left = "periodic"
-right = "periodic"
-bottom = "periodic"
-top = "periodic"
-[gas]
-surface = -8.0
-top = 8.0
-prominence_height = 0.0
-points = 256
-)",
-                        "lattice.toml");
+  Scene s = periodic_lattice_scene("neighbour");
   s.velocity_x = vx;
   s.velocity_y = vy;
   s.ties = ties;
