@@ -252,8 +252,8 @@ std::string symmetry_section(const Options& o, StabilityReport& rep) {
 
 std::string stale_section(const Options& o, StabilityReport&) {
   const Scene p1 = scene_named("problem1");
-  const double time = o.quick ? 12.5 : 25.0;
-  const std::vector<double> dts = o.quick ? std::vector<double>{1.0 / 16} : std::vector<double>{1.0 / 8, 1.0 / 16, 1.0 / 32, 1.0 / 64};
+  const double time = 12.5;  // twice the report's 100 cycles: re-choosing costs tens of plain cycles each
+  const std::vector<double> dts = o.quick ? std::vector<double>{1.0 / 16} : std::vector<double>{1.0 / 8, 1.0 / 16, 1.0 / 32};
   const auto rows = stale_candidates(p1, dts, time, o.threads);
   std::string md = fmt::format("### Stale candidates\n\nProblem 1 to t = {}, the 1953 rule (candidates never re-chosen) against "
                                "re-choosing them whenever a point has moved half a spacing since its last choice.\n\n", time);
@@ -265,7 +265,7 @@ std::string stale_section(const Options& o, StabilityReport&) {
     t.rows.push_back({dt_name(r.dt), r.refresh, when(r.first_miss, r.dt), when(r.first_close, r.dt), fix(r.rmin, 3),
                       std::to_string(r.misses_end), fix(r.ratio_report, 5), r.stopped.empty() ? "no" : r.stopped});
   md += t.markdown() + "\n";
-  const RefreshCost cost = refresh_cost(p1, o.quick ? 200 : 1000);
+  const RefreshCost cost = refresh_cost(p1, 200);
   md += fmt::format("Cost, measured in the same run ({} cycles each, no diagnostics, CPU of this shared machine): {:.0f} us a cycle "
                     "never re-choosing, {:.0f} us re-choosing ({} re-choices): a ratio of {:.2f}.\n\n",
                     cost.cycles, cost.never_us, cost.moved_us, cost.refreshes, cost.moved_us / cost.never_us);
