@@ -16,6 +16,7 @@ add_library(maniac_emulator STATIC
   machine.cpp
   order_loop.cpp
   state.cpp
+  sealed_file.cpp
   trace.cpp
   run_report.cpp
   monitor_cli.cpp

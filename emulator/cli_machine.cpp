@@ -41,8 +41,10 @@ std::optional<Nanoseconds> parse_machine_time(const std::string& text) {
 
 struct RunOptions {
   std::string image, tape, drum, profile = "maniac", trace, save_state, load_state, printer_out, drum_out;
-  std::string read_around = "off", max_time = "100h";
+  std::string checkpoint, resume;
+  std::string read_around, max_time = "100h";  // read_around empty: as loaded (off for an image)
   std::uint64_t max_orders = 10'000'000'000ull;
+  std::uint64_t checkpoint_every = 0;
   double fault_rate = 0;
   std::uint64_t seed = 1;
   bool stop_on_overflow = false, show_profile = false, quiet = false;
@@ -53,14 +55,66 @@ extern "C" void on_interrupt(int) {
   if (running != nullptr) running->interrupt = true;
 }
 
+// Ctrl-C (and a batch system's SIGTERM) stop the run between orders; the
+// handler stays in place while the outputs are written, so a second signal
+// cannot cut a write short (each output is whole or absent either way).
+class InterruptScope {
+ public:
+  explicit InterruptScope(Machine& m) {
+    running = &m;
+    int_ = std::signal(SIGINT, on_interrupt);
+    term_ = std::signal(SIGTERM, on_interrupt);
+  }
+  ~InterruptScope() {
+    std::signal(SIGINT, int_);
+    std::signal(SIGTERM, term_);
+    running = nullptr;
+  }
+  void run_over() { running = nullptr; }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  void (*int_)(int);
+  void (*term_)(int);
+};
+
+// Runs to the whole run's limits (end_orders, end_time: the machine's own
+// counters; 0 for none). With `every`, the machine is saved to `checkpoint`
+// each time its order count reaches a multiple of it, and when interrupted.
+// It then runs in stretches, which changes nothing in its state: a stretch
+// ends as an order limit does, and the next goes on exactly where it stopped.
+Stop run_to_limits(Machine& m, std::uint64_t end_orders, Nanoseconds end_time, std::uint64_t every,
+                   const std::string& checkpoint) {
+  for (;;) {
+    if (end_orders && m.orders >= end_orders) return {StopReason::OrderLimit, m.control, {}};
+    if (end_time && m.clock >= end_time) return {StopReason::TimeLimit, m.control, {}};
+    const std::uint64_t next = every ? (m.orders / every + 1) * every : 0;
+    const bool at_checkpoint = every && (!end_orders || next < end_orders);
+    const std::uint64_t stretch = at_checkpoint ? next - m.orders : end_orders ? end_orders - m.orders : 0;
+    Stop stop = m.run({stretch, end_time ? end_time - m.clock : 0});
+    // A stretch that ends at its own limit does not look at the interrupt flag.
+    if (stop.reason == StopReason::OrderLimit && m.interrupt) {
+      m.interrupt = false;
+      stop = {StopReason::Interrupted, m.control, {}};
+    }
+    if (every && stop.reason == StopReason::Interrupted) save_state(checkpoint, m);
+    if (!(at_checkpoint && stop.reason == StopReason::OrderLimit && m.orders == next)) return stop;
+    save_state(checkpoint, m);
+  }
+}
+
 int run_command(const RunOptions& o) {
   if (o.show_profile) {
     fmt::print("{}", describe_profile(find_profile(o.profile)));
-    if (o.image.empty() && o.load_state.empty()) return 0;
+    if (o.image.empty() && o.load_state.empty() && o.resume.empty()) return 0;
   }
-  if (o.image.empty() == o.load_state.empty())
-    throw CLI::ValidationError("run", "give exactly one of IMAGE or --load-state");
-  const auto policy = parse_read_around_policy(o.read_around);
+  const std::string& state_file = o.resume.empty() ? o.load_state : o.resume;
+  if (o.image.empty() + o.load_state.empty() + o.resume.empty() != 2)
+    throw CLI::ValidationError("run", "give exactly one of IMAGE, --load-state or --resume");
+  if ((o.checkpoint_every == 0) != o.checkpoint.empty())
+    throw CLI::ValidationError("--checkpoint-every", "give --checkpoint-every N (orders, at least 1) with --checkpoint FILE");
+  const auto policy = parse_read_around_policy(o.read_around.empty() ? "off" : o.read_around);
   if (!policy) throw CLI::ValidationError("--read-around", "expected off, count, warn, stop or inject");
   const auto max_time = parse_machine_time(o.max_time);
   if (!max_time) throw CLI::ValidationError("--max-time", "expected a machine time such as 90s, 3min, 2h, 500ms");
@@ -68,8 +122,8 @@ int run_command(const RunOptions& o) {
 
   std::unique_ptr<Machine> m;
   Image image;
-  if (!o.load_state.empty()) {
-    m = std::make_unique<Machine>(load_state(o.load_state));
+  if (!state_file.empty()) {
+    m = std::make_unique<Machine>(load_state(state_file));
   } else {
     image = load_image(o.image);
     m = std::make_unique<Machine>(find_profile(o.profile));
@@ -77,21 +131,24 @@ int run_command(const RunOptions& o) {
     if (!o.drum.empty()) m->drum = load_drum(o.drum, m->profile().drum_words);
   }
   if (!o.tape.empty()) {
-    const std::size_t position = o.load_state.empty() ? 0 : m->tape.position;
+    const std::size_t position = state_file.empty() ? 0 : m->tape.position;
     m->tape = load_tape(o.tape);
     m->tape.position = std::min(position, m->tape.words.size());
   }
   m->stop_on_overflow = m->stop_on_overflow || o.stop_on_overflow;
-  if (*policy != m->read_around.policy() || o.fault_rate > 0) m->read_around = ReadAround(m->profile(), *policy, o.fault_rate, o.seed);
+  if ((!o.read_around.empty() && *policy != m->read_around.policy()) || o.fault_rate > 0) m->read_around = ReadAround(m->profile(), *policy, o.fault_rate, o.seed);
 
   std::string trace;
   if (!o.trace.empty()) m->instruments.before_order = [&](std::uint32_t slot) { trace += trace_line(*m, slot); };
 
-  running = m.get();
-  const auto previous = std::signal(SIGINT, on_interrupt);
-  const Stop stop = m->run({o.max_orders, *max_time});
-  std::signal(SIGINT, previous);
-  running = nullptr;
+  // --load-state counts the limits from the saved machine on, --resume from
+  // the start of the run it continues, so that it stops where that would have.
+  const std::uint64_t orders_before = o.resume.empty() ? m->orders : 0;
+  const Nanoseconds clock_before = o.resume.empty() ? m->clock : 0;
+  InterruptScope interrupts(*m);
+  const Stop stop = run_to_limits(*m, o.max_orders ? orders_before + o.max_orders : 0, clock_before + *max_time,
+                                  o.checkpoint_every, o.checkpoint);
+  interrupts.run_over();
 
   // Outputs are written whole, and only once the run is over.
   if (!o.trace.empty()) write_file_atomically(o.trace, trace);
@@ -122,14 +179,16 @@ void register_machine_commands(CLI::App& app) {
   run->add_option("--drum-out", o->drum_out, "Write the drum here when the run stops");
   run->add_option("--profile", o->profile, "Machine profile: a name in emulator/profiles or a path")->capture_default_str();
   run->add_flag("--show-profile", o->show_profile, "Print the profile's constants with their provenance");
-  run->add_option("--max-orders", o->max_orders, "Stop after this many orders")->capture_default_str();
+  run->add_option("--max-orders", o->max_orders, "Stop after this many orders (0: no limit)")->capture_default_str();
   run->add_option("--max-time", o->max_time, "Stop after this much machine time (90s, 3min, 2h)")->capture_default_str();
   run->add_option("--trace", o->trace, "Write one line per executed order to this file");
   run->add_option("--printer-out", o->printer_out, "Write the printer's output to this file");
   run->add_option("--save-state", o->save_state, "Save the whole machine when it stops");
-  run->add_option("--load-state", o->load_state, "Continue from a saved machine instead of an image");
-  run->add_option("--read-around", o->read_around, "Williams-tube read-around: off, count, warn, stop, inject")
-      ->capture_default_str();
+  run->add_option("--load-state", o->load_state, "Continue from a saved machine instead of an image (limits count from it)");
+  run->add_option("--checkpoint", o->checkpoint, "Save the whole machine here every --checkpoint-every orders");
+  run->add_option("--checkpoint-every", o->checkpoint_every, "Orders between checkpoints (of the machine's order count)");
+  run->add_option("--resume", o->resume, "Continue from a checkpoint: the limits are the whole run's, counted from its start");
+  run->add_option("--read-around", o->read_around, "Williams-tube read-around: off, count, warn, stop, inject (default: off, or as saved)");
   run->add_option("--fault-rate", o->fault_rate, "With --read-around inject: random bit errors per memory access");
   run->add_option("--seed", o->seed, "Seed of the injected faults")->capture_default_str();
   run->add_flag("--stop-on-overflow", o->stop_on_overflow, "Stop when an order's result leaves the word");

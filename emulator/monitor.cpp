@@ -77,7 +77,11 @@ Monitor::Monitor(std::ostream& out, std::ostream& err, const std::string& profil
 }
 
 Monitor::~Monitor() {
-  if (trace_.is_open()) trace_.close();
+  try {
+    trace_.commit();  // the session ended: the trace is whole
+  } catch (const std::exception& e) {
+    err_ << "error: " << e.what() << "\n";
+  }
 }
 
 void Monitor::attach() {
@@ -87,7 +91,7 @@ void Monitor::attach() {
     previous_slot_ = slot;
     history_.record(*m_, slot);
     if (trace_.is_open() && slot / 2 >= trace_range_.first && slot / 2 <= trace_range_.last)
-      trace_ << trace_line(*m_, slot);
+      trace_.write(trace_line(*m_, slot));
   };
   points_.apply(*m_);
 }
@@ -316,7 +320,6 @@ int Monitor::run_script(std::istream& in, const std::string& name) {
   }
   where_.clear();
   out_.flush();
-  if (trace_.is_open()) trace_.flush();
   return code;
 }
 

@@ -24,6 +24,7 @@
 #include <string_view>
 #include <vector>
 
+#include "emulator/atomic_file.hpp"
 #include "emulator/machine.hpp"
 #include "emulator/monitor_history.hpp"
 #include "emulator/monitor_parse.hpp"
@@ -143,7 +144,7 @@ class Monitor {
   Points points_;
   History history_;
   std::optional<std::uint32_t> previous_slot_;
-  std::ofstream trace_;
+  AtomicStream trace_;  // whole or absent to a reader: renamed into place at trace off
   std::string trace_path_;
   Range trace_range_{0, kMemoryWords - 1};
   Stop last_stop_;

@@ -668,16 +668,15 @@ void Monitor::cmd_trace(Args& a) {
       print("no trace is being written\n");
       return;
     }
-    trace_.close();
+    trace_.commit();
     print(fmt::format("trace {} closed\n", trace_path_));
     return;
   }
   Range r{0, kMemoryWords - 1};
   if (!a.done()) r = a.range(symbols_, "a range of words to trace FROM..TO");
   a.expect_end();
-  if (trace_.is_open()) trace_.close();
-  trace_.open(path, std::ios::out | std::ios::trunc);
-  if (!trace_) a.fail(fmt::format("cannot write {}", path));
+  trace_.commit();
+  trace_ = AtomicStream(path);  // throws, naming the path and the reason
   trace_path_ = path;
   trace_range_ = r;
   print(fmt::format("tracing orders at {:04o}..{:04o} to {}\n", r.first, r.last, path));

@@ -174,21 +174,23 @@ Profile parse_profile(const std::string& path, const std::string& text) {
     p.constants.push_back(std::move(c));
   }
 
-  const auto bad = [&](const std::string& what, const std::string& expected) {
-    throw InputError({path, 0, 0}, what, expected);
+  // Located at the value the complaint is about.
+  const auto bad = [&](const char* key, const std::string& what, const std::string& expected) {
+    const toml::node* n = root.at_path(fmt::format("{}.value", key)).node();
+    throw InputError(n ? where(path, n->source()) : Location{path, 0, 0}, what, expected);
   };
   if (p.memory_words != kMemoryWords)
-    bad(fmt::format("memory.words is {}", p.memory_words), "1024: MANIAC I's Williams memory");
+    bad("memory.words", fmt::format("memory.words is {}", p.memory_words), "1024: MANIAC I's Williams memory");
   if (p.drum_words == 0 || p.drum_words_per_track == 0 || p.drum_words % p.drum_words_per_track != 0)
-    bad("drum.words is not a whole number of tracks", "words a multiple of words_per_track, both above 0");
+    bad("drum.words", "drum.words is not a whole number of tracks", "words a multiple of words_per_track, both above 0");
   if (p.drum_revolution < p.drum_words_per_track)
-    bad("drum.revolution is shorter than one nanosecond per word", "a longer revolution");
+    bad("drum.revolution", "drum.revolution is shorter than one nanosecond per word", "a longer revolution");
   // The clock is in whole nanoseconds, so a drum word takes a whole number of
   // them; the revolution is then exactly words_per_track of those.
   p.drum_word = p.drum_revolution / p.drum_words_per_track;
   p.drum_revolution = p.drum_word * p.drum_words_per_track;
-  if (p.read_around_limit == 0) bad("memory.read_around_limit is 0", "a limit of at least 1");
-  if (p.regeneration_spot == 0) bad("memory.regeneration_spot is 0", "a time above 0");
+  if (p.read_around_limit == 0) bad("memory.read_around_limit", "memory.read_around_limit is 0", "a limit of at least 1");
+  if (p.regeneration_spot == 0) bad("memory.regeneration_spot", "memory.regeneration_spot is 0", "a time above 0");
   return p;
 }
 

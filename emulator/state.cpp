@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "emulator/atomic_file.hpp"
+#include "emulator/sealed_file.hpp"
 #include "emulator/text_lines.hpp"
 
 namespace maniac {
@@ -27,13 +28,15 @@ std::string decode_text(std::string_view s) {
   return out;
 }
 
+constexpr std::string_view kStateHeader = "maniac-state 2";
+
 std::string slot_text(std::uint32_t slot) { return fmt::format("{} {}", octal(slot / 2, 4), slot % 2 ? 'R' : 'L'); }
 
 }  // namespace
 
 struct StateCodec {
   static std::string format(const Machine& m) {
-    std::string out = "maniac-state 1\n";
+    std::string out = std::string(kStateHeader) + "\n";
     // A profile from the profile folder is named; any other by its path.
     const bool standard = m.profile_.file.empty() || m.profile_.file == profile_directory() + "/" + m.profile_.name + ".toml";
     out += fmt::format("profile {}\n", standard ? m.profile_.name : m.profile_.file);
@@ -73,11 +76,11 @@ struct StateCodec {
     out += fmt::format("jumps {}", m.jump_count);
     for (auto j : m.jump_sources) out += fmt::format(" {}", j);
     out += "\n";
-    return out;
+    return seal(std::move(out));
   }
 
   static Machine parse(const std::string& file_name, std::string contents) {
-    const TextFile file(file_name, std::move(contents), "maniac-state", 1);
+    const TextFile file(file_name, std::string(unseal(file_name, contents, kStateHeader)), "maniac-state", 2);
     const auto& lines = file.lines();
     if (lines.empty() || lines[0].fields[0].text != "profile" || lines[0].fields.size() != 2)
       throw InputError({file_name, lines.empty() ? 0 : lines[0].number, 1}, "state does not begin with its profile",
@@ -99,7 +102,7 @@ struct StateCodec {
     const auto slot_of = [&](const TextLine& l, size_t i) {
       const auto word = static_cast<std::uint32_t>(file.octal(l, l.fields[i], kMemoryWords, "word address"));
       const auto half = l.fields[i + 1].text;
-      if (half != "L" && half != "R") file.fail(l, l.fields[i + 1], "bad half", "L or R");
+      if (half != "L" && half != "R") file.fail(l, l.fields[i + 1], fmt::format("half \"{}\"", half), "L or R");
       return 2 * word + (half == "R" ? 1u : 0u);
     };
     struct Ledger { std::uint32_t slot; std::uint64_t executions; Nanoseconds extra; std::uint32_t cost; std::uint8_t cls; };

@@ -103,7 +103,7 @@ std::int64_t TextFile::decimal(const TextLine& line, const Field& field, std::in
 void TextFile::expect_fields(const TextLine& line, size_t count, const char* shape) const {
   if (line.fields.size() != count)
     fail(line, line.fields.size() > count ? line.fields[count] : line.fields.back(),
-         fmt::format("line has {} fields", line.fields.size()), shape);
+         fmt::format("line has {} field{}", line.fields.size(), line.fields.size() == 1 ? "" : "s"), shape);
 }
 
 std::string octal(std::uint64_t v, int digits) { return fmt::format("{:0{}o}", v, digits); }

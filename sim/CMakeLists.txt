@@ -12,6 +12,8 @@ add_library(maniac_sim STATIC
   plan.cpp
   diagnostics.cpp
   simulation.cpp
+  checkpoint.cpp
+  checkpoint_fields.cpp
   compare.cpp
   cli.cpp
 )

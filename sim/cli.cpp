@@ -2,12 +2,14 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <csignal>
 #include <memory>
 #include <string>
 
 #include "emulator/atomic_file.hpp"
 #include "emulator/cli.hpp"
 #include "emulator/input_error.hpp"
+#include "sim/checkpoint.hpp"
 #include "sim/compare.hpp"
 #include "sim/scene.hpp"
 #include "sim/simulation.hpp"
@@ -21,61 +23,101 @@ struct NativeOptions {
   int cycles = -1;
   std::string precision;
   std::string csv, jsonl;
+  std::string checkpoint, resume, save_state;
+  int checkpoint_every = 0;
   int threads = 0;
   bool quiet = false;
   bool plan = false;
 };
 
-sim::Scene load_with_overrides(const NativeOptions& o) {
-  sim::Scene scene = sim::load_scene(sim::resolve_scene_path(o.scene));
-  if (!o.precision.empty()) {
-    if (o.precision == "double") scene.precision = sim::Precision::Double;
-    else if (o.precision == "fixed40") scene.precision = sim::Precision::Fixed40;
-    else scene.precision = sim::Precision::Modern;
-    sim::check_precision(scene, {scene.file, 0, 0});  // the same checks as a scene's own [run] precision
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_native_interrupt(int) { g_interrupted = 1; }
+
+sim::NativeRun start_or_resume(const NativeOptions& o) {
+  if (o.resume.empty()) {
+    const std::string path = sim::resolve_scene_path(o.scene);
+    std::string text;
+    try {
+      text = read_file(path);
+    } catch (const std::exception& e) {
+      throw InputError({path, 0, 0}, e.what(), "a readable scene file");
+    }
+    return sim::start_native_run(path, std::move(text), o.precision, o.threads, o.cycles);
   }
-  if (o.threads > 0) scene.threads = o.threads;
-  return scene;
+  sim::NativeRun run = sim::load_checkpoint(o.resume);
+  if (o.cycles >= 0) run.cycles = o.cycles;  // a finished run can be taken further
+  return run;
 }
 
 void run_native(const NativeOptions& o) {
-  sim::Scene scene;
+  if (o.resume.empty() == o.scene.empty()) throw CLI::ValidationError("native", "give exactly one of --scene or --resume");
+  if (!o.resume.empty() && (!o.precision.empty() || o.threads > 0))
+    throw CLI::ValidationError("--resume", "the checkpoint keeps the run's precision and threads; give neither");
+  if ((o.checkpoint_every == 0) != o.checkpoint.empty())
+    throw CLI::ValidationError("--checkpoint-every", "give --checkpoint-every N (cycles, at least 1) with --checkpoint FILE");
+  sim::NativeRun run;
   try {
-    scene = load_with_overrides(o);
+    run = start_or_resume(o);
   } catch (const InputError& e) {
     fmt::print(stderr, "{}\n", e.what());
     exit_with(2);
   }
+  const sim::Scene& scene = run.scene;
   const auto columns = sim::columns_for(scene);
-  std::string csv = sim::csv_header(columns), jsonl;
   const auto started = std::chrono::steady_clock::now();
-  sim::RunSummary summary;
+  const auto print_record = [&](const sim::Record& r) {
+    if (!o.quiet && (r.cycle == 0 || &r == &run.summary.records.front())) fmt::print("{}", sim::table_header(columns));
+    if (!o.quiet) fmt::print("{}", sim::table_line(columns, r));
+  };
+  if (o.resume.empty()) print_record(run.summary.records.front());
+  // Ctrl-C (or SIGTERM) stops the run between cycles; the checkpoint, if any,
+  // is then written whole, and no other output.
+  g_interrupted = 0;
+  const auto previous_int = std::signal(SIGINT, on_native_interrupt);
+  const auto previous_term = std::signal(SIGTERM, on_native_interrupt);
+  const auto between_cycles = [&] {
+    const int done = static_cast<int>(run.summary.records.size()) - 1;
+    if (g_interrupted || (o.checkpoint_every > 0 && done % o.checkpoint_every == 0)) sim::save_checkpoint(o.checkpoint, run);
+    return g_interrupted == 0;
+  };
   try {
     if (o.plan) {
-      auto s = sim::make_simulation(scene);
       std::string names;
-      for (const auto& n : s->stage_names()) names += (names.empty() ? "" : " > ") + n;
+      for (const auto& n : run.simulation->stage_names()) names += (names.empty() ? "" : " > ") + n;
       fmt::print("plan: {}\n", names.empty() ? "(fixed sequence)" : names);
     }
-    summary = sim::run_scene(scene, o.cycles, [&](const sim::Record& r) {
-      if (!o.quiet && r.cycle == 0) fmt::print("{}", sim::table_header(columns));
-      if (!o.quiet) fmt::print("{}", sim::table_line(columns, r));
-      csv += sim::csv_line(columns, r);
-      jsonl += sim::json_line(columns, r);
-    });
+    sim::continue_run(*run.simulation, run.summary, run.cycles, print_record, between_cycles);
   } catch (const InputError& e) {
     fmt::print(stderr, "{}\n", e.what());
     exit_with(2);
+  } catch (const std::runtime_error& e) {  // a checkpoint that cannot be written
+    fmt::print(stderr, "maniac native: {}\n", e.what());
+    exit_with(1);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const sim::RunSummary& summary = run.summary;
+  const int last_cycle = summary.records.empty() ? 0 : summary.records.back().cycle;
+  if (g_interrupted) {
+    fmt::print(stderr, "{}: interrupted after cycle {}{}\n", scene.name, last_cycle,
+               o.checkpoint.empty() ? "" : fmt::format("; go on with --resume {}", o.checkpoint));
+    exit_with(130);
+  }
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
   try {
+    std::string csv = sim::csv_header(columns), jsonl;
+    for (const sim::Record& r : summary.records) {
+      csv += sim::csv_line(columns, r);
+      jsonl += sim::json_line(columns, r);
+    }
     if (!o.csv.empty()) write_file_atomically(o.csv, csv);
     if (!o.jsonl.empty()) write_file_atomically(o.jsonl, jsonl);
+    if (!o.save_state.empty() && !summary.failed) sim::save_checkpoint(o.save_state, run);
   } catch (const std::exception& e) {
     fmt::print(stderr, "maniac native: {}\n", e.what());
     exit_with(1);
   }
-  fmt::print(stderr, "{}: {} cycles in {:.3f} s\n", scene.name, summary.records.empty() ? 0 : summary.records.back().cycle, seconds);
+  fmt::print(stderr, "{}: {} cycles in {:.3f} s\n", scene.name, last_cycle, seconds);
   if (!summary.stopped.empty()) {
     fmt::print(stderr, "stopped: {}\n", summary.stopped);
     if (summary.failed) exit_with(3);
@@ -87,13 +129,17 @@ void run_native(const NativeOptions& o) {
 void register_sim_commands(CLI::App& app) {
   auto opts = std::make_shared<NativeOptions>();
   CLI::App* native = app.add_subcommand("native", "Run a scene with the native reference (neighbour or Jacobian method)");
-  native->add_option("--scene", opts->scene, "Scene file, or the name of one in sim/scenes")->required();
+  native->add_option("--scene", opts->scene, "Scene file, or the name of one in sim/scenes");
   native->add_option("--cycles", opts->cycles, "Cycles to run (default: the scene's)")->check(CLI::Range(0, 10000000));
   native->add_option("--precision", opts->precision, "Override the scene's precision")
       ->check(CLI::IsMember({"double", "fixed40", "modern"}));
   native->add_option("--threads", opts->threads, "Threads for modern mode (default: the scene's)")->check(CLI::Range(1, 256));
   native->add_option("--csv", opts->csv, "Write the per-cycle diagnostics as CSV");
   native->add_option("--jsonl", opts->jsonl, "Write the per-cycle diagnostics as JSON lines");
+  native->add_option("--checkpoint", opts->checkpoint, "Save the run here every --checkpoint-every cycles (maniac-native 1)");
+  native->add_option("--checkpoint-every", opts->checkpoint_every, "Cycles between checkpoints")->check(CLI::Range(1, 10000000));
+  native->add_option("--resume", opts->resume, "Go on from a checkpoint (--cycles: the whole run's, default as saved)");
+  native->add_option("--save-state", opts->save_state, "Save the run when it ends, as a checkpoint");
   native->add_flag("--quiet", opts->quiet, "Do not print the per-cycle table");
   native->add_flag("--plan", opts->plan, "Print the stages the scene's stepping plan runs");
   native->callback([opts] { run_native(*opts); });

@@ -34,6 +34,7 @@
 #include "sim/plan.hpp"
 #include "sim/scene.hpp"
 #include "sim/state.hpp"
+#include "sim/state_fields.hpp"
 
 namespace maniac::sim {
 
@@ -59,6 +60,7 @@ class Fixed40Model : private Checked40 {
   void step();                                // throws Overflow40
   Record record();
   State state() const;  // words converted to doubles (exact)
+  void fields(StateFields& f);  // what a step carries to the next, for checkpoints
 
   const SiteLists& chosen() const { return chosen_; }
   const SiteLists& candidates() const { return candidates_; }

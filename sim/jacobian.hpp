@@ -18,6 +18,7 @@
 #include "sim/geometry.hpp"
 #include "sim/scene.hpp"
 #include "sim/state.hpp"
+#include "sim/state_fields.hpp"
 
 namespace maniac::sim {
 
@@ -35,6 +36,7 @@ class JacobianRun {
   Record record();
   State state() const { return state_; }
   std::string stopped() const { return stopped_; }
+  void fields(StateFields& f);  // what a step carries to the next, for checkpoints
 
   const std::vector<Cell>& cells() const { return cells_; }
   double area(const Cell& c) const;

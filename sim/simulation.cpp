@@ -32,6 +32,19 @@ class NeighbourSimulation final : public Simulation {
   Record record() override { return plan_.record(); }
   State state() const override { return plan_.run().state; }
   std::vector<std::string> stage_names() const override { return plan_.stage_names(); }
+  void fields(StateFields& f) override {
+    NeighbourRun& r = plan_.run();
+    f.points(r.state);
+    f.field("candidates", r.candidates.sites);
+    f.field("chosen", r.chosen.sites);
+    f.field("first-chosen", r.first_chosen.sites);
+    f.field("x-at-choice", r.x_at_choice);
+    f.field("y-at-choice", r.y_at_choice);
+    f.value("cycle", r.cycle);
+    f.value("time", r.time);
+    f.value("bounces", r.bounces);
+    f.value("refreshes", r.refreshes);
+  }
 
  private:
   NeighbourPlan plan_;
@@ -54,6 +67,7 @@ class Fixed40Simulation final : public Simulation {
   State state() const override { return model_.state(); }
   std::string stopped() const override { return stopped_; }
   bool failed() const override { return !stopped_.empty(); }
+  void fields(StateFields& f) override { model_.fields(f); }
 
  private:
   Fixed40Model model_;
@@ -67,6 +81,7 @@ class JacobianSimulation final : public Simulation {
   Record record() override { return run_.record(); }
   State state() const override { return run_.state(); }
   std::string stopped() const override { return run_.stopped(); }
+  void fields(StateFields& f) override { run_.fields(f); }
 
  private:
   JacobianRun run_;
@@ -81,28 +96,31 @@ std::unique_ptr<Simulation> make_simulation(const Scene& scene) {
 }
 
 RunSummary run_scene(const Scene& scene, int cycles, const std::function<void(const Record&)>& on_record) {
-  if (cycles < 0) cycles = scene.cycles;
-  RunSummary out;
   auto sim = make_simulation(scene);
-  auto keep = [&](const Record& r) {
-    out.records.push_back(r);
-    if (on_record) on_record(r);
-  };
-  keep(sim->record());
-  for (int c = 0; c < cycles; ++c) {
-    sim->step();
-    if (sim->failed()) {
-      out.stopped = sim->stopped();
-      out.failed = true;
-      break;
-    }
-    keep(sim->record());
-    if (!sim->stopped().empty()) {
-      out.stopped = sim->stopped();
-      break;
-    }
-  }
+  RunSummary out;
+  out.records.push_back(sim->record());
+  if (on_record) on_record(out.records.back());
+  continue_run(*sim, out, cycles < 0 ? scene.cycles : cycles, on_record);
   return out;
+}
+
+void continue_run(Simulation& sim, RunSummary& out, int cycles, const std::function<void(const Record&)>& on_record,
+                  const std::function<bool()>& between_cycles) {
+  for (int c = static_cast<int>(out.records.size()) - 1; c < cycles; ++c) {
+    sim.step();
+    if (sim.failed()) {
+      out.stopped = sim.stopped();
+      out.failed = true;
+      return;
+    }
+    out.records.push_back(sim.record());
+    if (on_record) on_record(out.records.back());
+    if (!sim.stopped().empty()) {
+      out.stopped = sim.stopped();
+      return;
+    }
+    if (between_cycles && c + 1 < cycles && !between_cycles()) return;
+  }
 }
 
 }  // namespace maniac::sim

@@ -11,6 +11,7 @@
 #include "sim/diagnostics.hpp"
 #include "sim/scene.hpp"
 #include "sim/state.hpp"
+#include "sim/state_fields.hpp"
 
 namespace maniac::sim {
 
@@ -27,6 +28,8 @@ class Simulation {
   // cycle; a run that ended by its physics (a tangled mesh) has.
   virtual bool failed() const { return false; }
   virtual std::vector<std::string> stage_names() const { return {}; }
+  // What the run carries between cycles, for checkpoints (sim/checkpoint.hpp).
+  virtual void fields(StateFields& f) = 0;
 };
 
 std::unique_ptr<Simulation> make_simulation(const Scene& scene);
@@ -40,5 +43,11 @@ struct RunSummary {
 // Runs `cycles` cycles (the scene's when negative); on_record sees each record
 // as it is made.
 RunSummary run_scene(const Scene& scene, int cycles = -1, const std::function<void(const Record&)>& on_record = {});
+
+// Goes on with a run whose records so far (cycle 0 on) are `summary.records`,
+// to `cycles` cycles in all; after each cycle kept, between_cycles may return
+// false to stop there (an interrupt) with the run still able to go on.
+void continue_run(Simulation& sim, RunSummary& summary, int cycles, const std::function<void(const Record&)>& on_record,
+                  const std::function<bool()>& between_cycles = {});
 
 }  // namespace maniac::sim

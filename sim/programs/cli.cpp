@@ -4,6 +4,7 @@
 #include <fstream>
 #include <memory>
 
+#include "emulator/atomic_file.hpp"
 #include "emulator/cli.hpp"
 #include "emulator/input_error.hpp"
 #include "emulator/orders.hpp"
@@ -72,12 +73,7 @@ void register_program_commands(CLI::App& app) {
         if (o->out.empty()) {
           fmt::print("{}", text);
         } else {
-          std::ofstream f(o->out, std::ios::binary);
-          f << text;
-          if (!f) {
-            fmt::print(stderr, "cannot write {}\n", o->out);
-            exit_with(2);
-          }
+          write_file_atomically(o->out, text);  // a runtime_error, reported below
         }
       } catch (const CLI::Error&) {
         throw;  // exit_with's own

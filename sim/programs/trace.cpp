@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "emulator/atomic_file.hpp"
+
 namespace maniac::sim {
 
 namespace {
@@ -87,11 +89,7 @@ Trace read_trace_file(const std::string& path) {
   return parse_trace(s.str(), path);
 }
 
-void write_trace_file(const std::string& path, const Trace& t) {
-  std::ofstream out(path, std::ios::binary);
-  out << format_trace(t);
-  if (!out) throw std::runtime_error("cannot write " + path);
-}
+void write_trace_file(const std::string& path, const Trace& t) { write_file_atomically(path, format_trace(t)); }
 
 std::string compare_traces(const Trace& golden, const Trace& run) {
   if (golden.program != run.program || golden.scene != run.scene || golden.profile != run.profile)

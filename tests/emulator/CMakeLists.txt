@@ -19,6 +19,12 @@ target_link_libraries(make_order_cases PRIVATE maniac_emulator gmpxx gmp)
 maniac_test(machine_state_tests state_test.cpp formats_test.cpp profile_test.cpp machine_test.cpp)
 target_link_libraries(machine_state_tests PRIVATE maniac_emulator)
 
+# `maniac run --checkpoint-every`: killed with SIGKILL and resumed; cut and damaged checkpoints.
+maniac_test(run_checkpoint_tests checkpoint_test.cpp)
+target_link_libraries(run_checkpoint_tests PRIVATE maniac_emulator)
+target_compile_definitions(run_checkpoint_tests PRIVATE MANIAC_BINARY="$<TARGET_FILE:maniac>")
+add_dependencies(run_checkpoint_tests maniac)
+
 maniac_test(monitor_tests monitor_test.cpp)
 target_link_libraries(monitor_tests PRIVATE maniac_emulator)
 

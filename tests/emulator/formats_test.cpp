@@ -42,7 +42,7 @@ TEST(ImageFormat, ReportsTheFirstBadLine) {
   EXPECT_EQ(error_of([] { parse_image("a.img", "maniac-image 1\n0001 20000000000000\n"); }),
             "a.img:2:6: error: word 20000000000000 is too large (expected below 20000000000000 octal)");
   EXPECT_EQ(error_of([] { parse_image("a.img", "maniac-image 1\n0001\n"); }),
-            "a.img:2:1: error: line has 1 fields (expected ADDRESS WORD, both octal)");
+            "a.img:2:1: error: line has 1 field (expected ADDRESS WORD, both octal)");
   EXPECT_EQ(error_of([] { parse_image("a.img", std::string("maniac-image 1\n0001 1\x01\n")); }),
             "a.img:2:7: error: control character 0x01 (expected printable text)");
 }

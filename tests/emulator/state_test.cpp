@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "emulator/input_error.hpp"
+#include "emulator/sealed_file.hpp"
 #include "emulator/text_lines.hpp"
 
 namespace maniac {
@@ -75,27 +76,34 @@ TEST(SavedState, RejectsATruncatedOrCorruptedFile) {
   Machine m = loaded(ReadAroundPolicy::Off);
   m.run({20, 0});
   const std::string text = format_state(m);
+  const std::string body = text.substr(0, text.rfind("checksum "));
+  const auto message = [](const std::string& name, const std::string& contents) {
+    try {
+      parse_state(name, contents);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
   EXPECT_THROW(parse_state("empty.state", ""), InputError);
-  std::string corrupt = text;
+  // Cut anywhere, or changed in a single digit: rejected before anything is read.
+  for (const std::size_t cut : {text.size() / 3, text.size() / 2, text.size() - 1})
+    EXPECT_NE(message("cut.state", text.substr(0, cut)).find("ends without its checksum line"), std::string::npos) << cut;
+  std::string flipped = text;
+  flipped[flipped.find("clock ") + 6] ^= 1;
+  EXPECT_NE(message("flipped.state", flipped).find("flipped.state:"), std::string::npos);
+  EXPECT_NE(message("flipped.state", flipped).find("does not match the contents"), std::string::npos);
+  // A file sealed after a bad edit is read entry by entry, and the entry named.
+  std::string corrupt = body;
   corrupt.replace(corrupt.find("clock "), 7, "clock x");
-  try {
-    parse_state("corrupt.state", corrupt);
-    FAIL() << "a corrupted clock was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("corrupt.state:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("clock"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(parse_state("unknown.state", text + "bogus 1\n"), InputError);
+  EXPECT_NE(message("corrupt.state", seal(corrupt)).find("corrupt.state:"), std::string::npos);
+  EXPECT_NE(message("corrupt.state", seal(corrupt)).find("clock"), std::string::npos);
+  EXPECT_NE(message("unknown.state", seal(body + "bogus 1\n")).find("unknown entry \"bogus\""), std::string::npos);
   // Found by fuzz_machine_files: a profile path that does not exist.
-  std::string missing = text;
+  std::string missing = body;
   missing.replace(missing.find("profile maniac"), 14, "profile mania/c");
-  try {
-    parse_state("missing.state", missing);
-    FAIL() << "a missing profile was accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "missing.state:2:9: error: profile \"mania/c\" cannot be used (expected a profile name or a readable profile file)");
-  }
+  EXPECT_EQ(message("missing.state", seal(missing)),
+            "missing.state:2:9: error: profile \"mania/c\" cannot be used (expected a profile name or a readable profile file)");
 }
 
 }  // namespace

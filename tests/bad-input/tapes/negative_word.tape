@@ -1,0 +1,2 @@
+maniac-tape 1
+-1
