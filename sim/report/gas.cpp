@@ -63,8 +63,8 @@ int mesh(cairo_t* cr, const Panel& p, const Geometry& g, const std::vector<Cell>
       cairo_set_source_rgb(cr, 0.75, 0.0, 0.0);
       cairo_set_line_width(cr, 1.4);
     } else {
-      cairo_set_source_rgb(cr, 0.72, 0.76, 0.82);
-      cairo_set_line_width(cr, 0.6);
+      cairo_set_source_rgb(cr, 0.58, 0.64, 0.76);
+      cairo_set_line_width(cr, 0.8);
     }
     cairo_stroke(cr);
   }
@@ -80,7 +80,10 @@ GasPicture render_gas(const Scene& scene, const std::vector<Snapshot>& snaps, co
   out.title = title;
   const double vw = (scene.right - scene.left) * kScale, vh = (scene.top - scene.bottom) * kScale;
   const int n = std::max<int>(1, static_cast<int>(snaps.size()));
-  out.width = static_cast<int>(std::ceil(kMargin + n * vw + (n - 1) * kGap + kBarWidth));
+  // At least wide enough for the title and the legend; the panels are centred.
+  const double panels = n * vw + (n - 1) * kGap;
+  out.width = static_cast<int>(std::ceil(std::max(kMargin + panels + kBarWidth, 900.0)));
+  const double x0 = (out.width - kBarWidth - panels + kMargin) / 2;
   out.height = static_cast<int>(std::ceil(kTop + vh + 34 + kLegend));
   const Geometry g = make_geometry(scene);
   std::optional<JacobianRun> jr;
@@ -98,10 +101,10 @@ GasPicture render_gas(const Scene& scene, const std::vector<Snapshot>& snaps, co
   text(cr, title, out.width / 2.0, 10, 0.5, 0, 15);
   for (int k = 0; k < n && k < static_cast<int>(snaps.size()); ++k) {
     const Snapshot& s = snaps[static_cast<std::size_t>(k)];
-    const Panel p{kMargin + k * (vw + kGap), kTop, &scene};
+    const Panel p{x0 + k * (vw + kGap), kTop, &scene};
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, fmt::format("cycle {}", s.cycle), p.left + vw / 2, kTop - 22, 0.5, 0, 13);
-    if (!s.note.empty()) text(cr, "(last whole sweep)", p.left + vw / 2, kTop - 8, 0.5, 0.5, 10);
+    text(cr, fmt::format("cycle {}", s.cycle), p.left + vw / 2, kTop - 30, 0.5, 0, 13);
+    if (!s.note.empty()) text(cr, "(the last whole sweep)", p.left + vw / 2, kTop - 9, 0.5, 0.5, 10);
     cairo_save(cr);
     cairo_rectangle(cr, p.left, p.top, vw, vh);
     cairo_clip(cr);
@@ -131,8 +134,8 @@ GasPicture render_gas(const Scene& scene, const std::vector<Snapshot>& snaps, co
         text(cr, fmt::format("{:g}", y), p.left - 4, p.py(y), 1, 0.5, 10);
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
-  text(cr, "y", 8, kTop + vh / 2, 0, 0.5, 12);
-  text(cr, "x (lattice spacings)", kMargin + (n * vw + (n - 1) * kGap) / 2, kTop + vh + 18, 0.5, 0, 12);
+  text(cr, "y", x0 - 38, kTop + vh / 2, 0, 0.5, 12);
+  text(cr, "x (lattice spacings)", x0 + panels / 2, kTop + vh + 18, 0.5, 0, 12);
 
   // The speed scale.
   const double bx = out.width - kBarWidth + 22, bh = vh * 0.6, by = kTop + (vh - bh) / 2;
@@ -154,7 +157,7 @@ GasPicture render_gas(const Scene& scene, const std::vector<Snapshot>& snaps, co
 
   // The legend.
   const double ly = out.height - kLegend / 2 - 4;
-  double lx = kMargin;
+  double lx = x0;
   cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
   cairo_set_line_width(cr, 2);
   cairo_move_to(cr, lx, ly);
@@ -174,7 +177,8 @@ GasPicture render_gas(const Scene& scene, const std::vector<Snapshot>& snaps, co
   text(cr, "gas at cycle 0 (surface and prominence)", lx + 28, ly, 0, 0.5, 11);
   lx += 270;
   if (jr) {
-    cairo_set_source_rgb(cr, 0.72, 0.76, 0.82);
+    cairo_set_source_rgb(cr, 0.58, 0.64, 0.76);
+    cairo_set_line_width(cr, 0.8);
     cairo_rectangle(cr, lx, ly - 6, 22, 12);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);

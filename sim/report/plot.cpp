@@ -62,8 +62,9 @@ void draw_axes(cairo_t* cr, const Frame& f, const Ticks& xt, const Ticks& yt, co
   if (!y_label.empty()) text(cr, y_label, 16, (f.top + f.bottom) / 2, 0.5, 0, 13, -M_PI / 2);
 }
 
+// The legend's box ends at x (its right edge), or starts at `left` when x < 0.
 void legend(cairo_t* cr, double x, double y, const std::vector<std::pair<std::string, Colour>>& entries,
-            const std::vector<bool>& dashed, bool boxes) {
+            const std::vector<bool>& dashed, bool boxes, double left = 0) {
   cairo_set_font_size(cr, 12);
   double width = 0;
   for (const auto& [label, c] : entries) {
@@ -72,6 +73,7 @@ void legend(cairo_t* cr, double x, double y, const std::vector<std::pair<std::st
     width = std::max(width, e.x_advance);
   }
   const double row = 18, w = width + 46, h = row * static_cast<double>(entries.size()) + 8;
+  if (x < 0) x = left + w;
   cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
   cairo_rectangle(cr, x - w, y, w, h);
   cairo_fill_preserve(cr);
@@ -178,7 +180,7 @@ std::string render_png(const LinePlot& plot_in) {
     dashed.push_back(se.dashed);
   }
   cairo_restore(cr);
-  if (!entries.empty()) legend(cr, f.right - 8, f.top + 8, entries, dashed, false);
+  if (!entries.empty()) legend(cr, plot.legend_left ? -1 : f.right - 8, f.top + 8, entries, dashed, false, f.left + 8);
   return s.png();
 }
 

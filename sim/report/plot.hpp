@@ -22,6 +22,7 @@ struct LinePlot {
   std::vector<Series> series;
   int width = 900, height = 560;
   bool log_y = false;  // decades on the y axis; points with y <= 0 are skipped
+  bool legend_left = false;  // the legend in the upper left corner (else the upper right)
 };
 
 struct Bar {

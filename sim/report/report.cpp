@@ -221,9 +221,8 @@ ReportResult make_report(const ReportOptions& o) {
   std::map<std::string, GasPicture> gas;
   for (const Run* r : {&p1, &p2, &jc}) {
     const std::string name = fmt::format("gas-{}.png", r->scene_name);
-    const std::string title =
-        r->jacobian() ? fmt::format("{}: the Jacobian program's points and mesh (the 40-bit model's words, which the emulator matches)", r->scene_name)
-                      : fmt::format("{}: the neighbour program's points, as the emulated machine holds them", r->scene_name);
+    const std::string title = r->jacobian() ? fmt::format("{}: the Jacobian program's points and mesh (40-bit model = emulator)", r->scene_name)
+                                            : fmt::format("{}: the neighbour program's points on the emulated machine", r->scene_name);
     GasPicture g = render_gas(r->scene, r->snapshots, title);
     images.push_back({name, g.png, g.width, g.height});
     gas.emplace(r->scene_name, std::move(g));
@@ -257,6 +256,7 @@ ReportResult make_report(const ReportOptions& o) {
     plot.x_label = "cycle";
     plot.y_label = "largest |emulator - double| (lattice spacings)";
     plot.log_y = true;
+    plot.legend_left = true;  // the gaps grow with the cycles: the upper left stays clear
     int k = 0;
     for (const Run* r : {&p1, &p2, &jc}) {
       Series s;
@@ -532,7 +532,7 @@ ReportResult make_report(const ReportOptions& o) {
   }
   line("## Files");
   line("");
-  line("- [report.md](report.md), [report.html](report.html) (the same, the pictures inline)");
+  line("- report.md, and report.html: the same, the pictures inline");
   for (const Picture& p : images) line(fmt::format("- [{}]({}) ({} x {})", p.name, p.name, p.width, p.height));
 
   std::map<std::string, std::string> by_name;
