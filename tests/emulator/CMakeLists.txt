@@ -54,3 +54,9 @@ maniac_cli_test(bad_option 2 "--read-around: expected off, count, warn, stop or 
 maniac_cli_test(show_profile 0 "time.multiply +713 sourced" run --show-profile --profile ias)
 maniac_cli_test(unknown_profile 1 "no such profile \\(expected one of: ias, maniac" run ${cli}/sum.img --profile ibm704)
 maniac_cli_test(saves_state 0 "stopped: halt" run ${cli}/sum.img --save-state saved.state --printer-out printed.txt)
+# Output files that cannot be written: a clear message, exit 1, no file and no temporary file left.
+maniac_cli_test(output_folder_missing 1 "maniac: cannot write no/such/run.state: the folder no/such does not exist" run ${cli}/sum.img --save-state no/such/run.state)
+maniac_cli_test(output_under_a_file 1 "maniac: cannot write .*/sum.img/printed.txt: .*/sum.img is not a folder" run ${cli}/sum.img --printer-out ${cli}/sum.img/printed.txt)
+maniac_cli_test(output_is_a_folder 1 "maniac: cannot write \\.: it is a folder" run ${cli}/sum.img --save-state .)
+# A full disk: /dev/full is written in place (a device is never replaced) and refuses every byte.
+maniac_cli_test(output_disk_full 1 "maniac: cannot write /dev/full: No space left on device" run ${cli}/sum.img --printer-out /dev/full)

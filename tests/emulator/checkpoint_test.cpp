@@ -3,7 +3,8 @@
 // checkpoint, ends with a saved state byte-identical to a run that was never
 // interrupted; a resumed run stops at the whole run's limits; a checkpoint
 // cut short or damaged is rejected with its name and line, and nothing is
-// written. The program (checkpoint/churn.mas) depends on every order it runs.
+// written; a write that fails part-way leaves the old file. The program
+// (checkpoint/churn.mas) depends on every order it runs.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -117,6 +118,19 @@ TEST_F(RunCheckpoint, InterruptSavesWholeFilesOrNone) {
   const Ended resumed = maniac({"run", "--resume", "stopped.state", "-q", "--save-state", "resumed.state"});
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_EQ(read("resumed.state"), read("whole.state"));
+}
+
+TEST_F(RunCheckpoint, WriteThatFailsPartWayLeavesTheOldFile) {
+  // The file-size limit stands in for a disk that fills up during the write:
+  // the write into the temporary file fails, the temporary file is removed,
+  // and the file that was there before is untouched.
+  write_file_atomically((dir_ / "trace.txt").string(), "an earlier trace\n");
+  const Ended e = run_program(dir_.string(), {"/bin/sh", "-c", "trap '' XFSZ; ulimit -f 8; exec \"$0\" \"$@\"", MANIAC_BINARY,
+                                              "run", "churn.img", "-q", "--max-orders", "100000", "--trace", "trace.txt"});
+  EXPECT_EQ(e.code, 1);
+  EXPECT_EQ(e.err, "maniac: cannot write trace.txt: File too large\n");
+  EXPECT_EQ(read("trace.txt"), "an earlier trace\n");
+  for (const auto& f : fs::directory_iterator(dir_)) EXPECT_EQ(f.path().filename().string().find(".tmp."), std::string::npos) << f.path();
 }
 
 }  // namespace
