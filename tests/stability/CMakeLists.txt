@@ -7,6 +7,7 @@ maniac_test(stability_tests
   stale_test.cpp
   tangling_test.cpp
   faults_test.cpp
+  scene_shift_test.cpp
 )
 target_link_libraries(stability_tests PRIVATE maniac_stability)
 
