@@ -434,12 +434,17 @@ ReportResult make_report(const ReportOptions& o) {
 
   line("## The gas");
   line("");
+  bool all_mirror = true;
+  for (const Run* r : {&p1, &p2, &jc})
+    for (WallModel w : {r->scene.walls.left, r->scene.walls.right, r->scene.walls.bottom, r->scene.walls.top})
+      all_mirror = all_mirror && w == WallModel::Mirror;
   line(fmt::format("Points at cycles {} of each run (profile {}; the positions are the same under every profile, word for word). The "
-                   "walls are the vessel's (all four are mirror walls with a reflecting backstop); the dashed line is the gas at cycle 0, "
+                   "walls are the vessel's ({}); the dashed line is the gas at cycle 0, "
                    "its flat surface with the triangular prominence below it; each point is coloured by its speed, on one scale for the "
                    "row. The double reference lies within the largest position gap of the table below of every point, far too close to "
                    "draw apart.",
-                   fmt::join(snapshot_cycles, ", "), profiles.front()));
+                   fmt::join(snapshot_cycles, ", "), profiles.front(),
+                   all_mirror ? "all four are mirror walls with a reflecting backstop" : "as each scene file gives them"));
   line("");
   for (const Run* r : {&p1, &p2, &jc}) {
     const GasPicture& g = gas.at(r->scene_name);
