@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "emulator/input_error.hpp"
+
 namespace maniac {
 
 namespace {
@@ -173,6 +175,14 @@ std::string read_file(const std::string& path) {
   s << in.rdbuf();
   if (in.bad()) throw std::runtime_error("cannot read " + path);
   return s.str();
+}
+
+std::string read_input_file(const std::string& path, const std::string& expected) {
+  try {
+    return read_file(path);
+  } catch (const std::runtime_error& e) {
+    throw InputError({path, 0, 0}, e.what(), expected);
+  }
 }
 
 }  // namespace maniac

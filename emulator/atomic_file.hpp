@@ -12,6 +12,9 @@ namespace maniac {
 // Throws std::runtime_error naming the path and the system's reason.
 void write_file_atomically(const std::string& path, std::string_view contents);
 std::string read_file(const std::string& path);  // throws std::runtime_error
+// The same, for a file a user gave: a failure is an InputError naming the
+// file, with `expected` ("a readable scene file").
+std::string read_input_file(const std::string& path, const std::string& expected);
 
 // An output written as it is made (the monitor's trace), still whole or absent
 // to a reader: it goes to a temporary file beside the target, renamed onto it

@@ -306,13 +306,7 @@ NativeRun parse_checkpoint(const std::string& file_name, const std::string& cont
 
 void save_checkpoint(const std::string& path, const NativeRun& run) { write_file_atomically(path, format_checkpoint(run)); }
 NativeRun load_checkpoint(const std::string& path) {
-  std::string text;
-  try {
-    text = read_file(path);
-  } catch (const std::exception& e) {
-    throw InputError({path, 0, 0}, e.what(), "a readable checkpoint file");
-  }
-  return parse_checkpoint(path, text);
+  return parse_checkpoint(path, read_input_file(path, "a readable checkpoint file"));
 }
 
 }  // namespace maniac::sim

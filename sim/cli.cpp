@@ -36,13 +36,7 @@ extern "C" void on_native_interrupt(int) { g_interrupted = 1; }
 sim::NativeRun start_or_resume(const NativeOptions& o) {
   if (o.resume.empty()) {
     const std::string path = sim::resolve_scene_path(o.scene);
-    std::string text;
-    try {
-      text = read_file(path);
-    } catch (const std::exception& e) {
-      throw InputError({path, 0, 0}, e.what(), "a readable scene file");
-    }
-    return sim::start_native_run(path, std::move(text), o.precision, o.threads, o.cycles);
+    return sim::start_native_run(path, read_input_file(path, "a readable scene file"), o.precision, o.threads, o.cycles);
   }
   sim::NativeRun run = sim::load_checkpoint(o.resume);
   if (o.cycles >= 0) run.cycles = o.cycles;  // a finished run can be taken further
