@@ -235,71 +235,30 @@ dispatch:
     ++pc;
     NEXT();
   }
-  ORDER(hLoadNeg) {
-    CHARGE();
-    const std::uint32_t x = slots_[pc].address;
-    ACCESS(x, false);
-    const Wrapped v = arith::neg(memory[x]);
-    A = v.value;
-    if (v.overflow && NOTE_OVERFLOW()) goto overflowed;
-    ++pc;
-    NEXT();
+  // The orders whose result may leave the word: A takes it, the overflow is noted.
+#define WRAPPED_TO_A(h, result) \
+  ORDER(h) { \
+    CHARGE(); \
+    const std::uint32_t x = slots_[pc].address; \
+    ACCESS(x, false); \
+    const Wrapped v = (result); \
+    A = v.value; \
+    if (v.overflow && NOTE_OVERFLOW()) goto overflowed; \
+    ++pc; \
+    NEXT(); \
   }
-  ORDER(hLoadAbs) {
-    CHARGE();
-    const std::uint32_t x = slots_[pc].address;
-    ACCESS(x, false);
-    const Wrapped v = arith::abs(memory[x]);
-    A = v.value;
-    if (v.overflow && NOTE_OVERFLOW()) goto overflowed;
-    ++pc;
-    NEXT();
-  }
+  WRAPPED_TO_A(hLoadNeg, arith::neg(memory[x]))
+  WRAPPED_TO_A(hLoadAbs, arith::abs(memory[x]))
+  WRAPPED_TO_A(hAdd, arith::add(A, memory[x]))
+  WRAPPED_TO_A(hSub, arith::sub(A, memory[x]))
+  WRAPPED_TO_A(hAddAbs, arith::add(A, memory[x] < 0 ? -memory[x] : memory[x]))  // |-1| = 1 is exact in the 64-bit sum
+  WRAPPED_TO_A(hSubAbs, arith::sub(A, memory[x] < 0 ? -memory[x] : memory[x]))
+#undef WRAPPED_TO_A
   ORDER(hLoadNegAbs) {
     CHARGE();
     const std::uint32_t x = slots_[pc].address;
     ACCESS(x, false);
     A = memory[x] < 0 ? memory[x] : -memory[x];  // -|x| always fits
-    ++pc;
-    NEXT();
-  }
-  ORDER(hAdd) {
-    CHARGE();
-    const std::uint32_t x = slots_[pc].address;
-    ACCESS(x, false);
-    const Wrapped v = arith::add(A, memory[x]);
-    A = v.value;
-    if (v.overflow && NOTE_OVERFLOW()) goto overflowed;
-    ++pc;
-    NEXT();
-  }
-  ORDER(hSub) {
-    CHARGE();
-    const std::uint32_t x = slots_[pc].address;
-    ACCESS(x, false);
-    const Wrapped v = arith::sub(A, memory[x]);
-    A = v.value;
-    if (v.overflow && NOTE_OVERFLOW()) goto overflowed;
-    ++pc;
-    NEXT();
-  }
-  ORDER(hAddAbs) {
-    CHARGE();
-    const std::uint32_t x = slots_[pc].address;
-    ACCESS(x, false);
-    const Wrapped v = arith::add(A, memory[x] < 0 ? -memory[x] : memory[x]);  // |-1| = 1 is exact in the 64-bit sum
-    A = v.value;
-    if (v.overflow && NOTE_OVERFLOW()) goto overflowed;
-    ++pc;
-    NEXT();
-  }
-  ORDER(hSubAbs) {
-    CHARGE();
-    const std::uint32_t x = slots_[pc].address;
-    ACCESS(x, false);
-    const Wrapped v = arith::sub(A, memory[x] < 0 ? -memory[x] : memory[x]);
-    A = v.value;
-    if (v.overflow && NOTE_OVERFLOW()) goto overflowed;
     ++pc;
     NEXT();
   }
@@ -391,24 +350,20 @@ multiply: {
     ++pc;
     NEXT();
   }
-  ORDER(hStoreAddrLeft) {
-    CHARGE();
-    const std::uint32_t x = slots_[pc].address;
-    ACCESS(x, true);
-    memory[x] = with_address(memory[x], false, static_cast<std::uint32_t>(bits(A)));
-    ADDRESS_STORED(x, 0);
-    ++pc;
-    NEXT();
+  // Ap->S(x), Ap'->S(x): one address field of M(x) from the low 12 bits of A.
+#define ADDRESS_STORE(h, half) \
+  ORDER(h) { \
+    CHARGE(); \
+    const std::uint32_t x = slots_[pc].address; \
+    ACCESS(x, true); \
+    memory[x] = with_address(memory[x], (half) == 1, static_cast<std::uint32_t>(bits(A))); \
+    ADDRESS_STORED(x, half); \
+    ++pc; \
+    NEXT(); \
   }
-  ORDER(hStoreAddrRight) {
-    CHARGE();
-    const std::uint32_t x = slots_[pc].address;
-    ACCESS(x, true);
-    memory[x] = with_address(memory[x], true, static_cast<std::uint32_t>(bits(A)));
-    ADDRESS_STORED(x, 1);
-    ++pc;
-    NEXT();
-  }
+  ADDRESS_STORE(hStoreAddrLeft, 0)
+  ADDRESS_STORE(hStoreAddrRight, 1)
+#undef ADDRESS_STORE
   ORDER(hShiftLeft) {
     CHARGE();
     const bool long_shift = slots_[pc].cost > bound;
