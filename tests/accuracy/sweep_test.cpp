@@ -23,12 +23,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The sweep runs once for all the tests below.
-class CiSweep : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
+// The sweep, run once (one ctest: gtest_discover_tests runs every TEST in a
+// process of its own, so a fixture shared by several would run it each time).
+class CiSweep {
+ public:
+  static void run() {
     root_ = fs::temp_directory_path() / ("maniac-ci-sweep-" + std::to_string(getpid()));
     fs::remove_all(root_);
+    fs::create_directories(root_);
     const std::string ref = (root_ / "ref").string();
     const auto pooled = sweep_jobs(Sweep::Ci, (root_ / "pool").string(), ref);
     jobs::write_job_list((root_ / "pool.txt").string(), pooled);
@@ -42,7 +44,7 @@ class CiSweep : public ::testing::Test {
     merged_one_ = jobs::merge_results((root_ / "one" / "results").string());
     for (const auto& r : parse_results(merged_pool_, "pool")) by_label_[r.get("label")] = r;
   }
-  static void TearDownTestSuite() { fs::remove_all(root_); }
+  static void clean() { fs::remove_all(root_); }
   static const Result& at(const std::string& label) {
     const auto it = by_label_.find(label);
     if (it == by_label_.end()) throw std::runtime_error("no result " + label);
@@ -50,23 +52,105 @@ class CiSweep : public ::testing::Test {
   }
 
   static inline fs::path root_;
+  static void every_job_ran();
+  static void merges_equal();
+  static void centre_order();
+  static void richardson();
+  static void forty_bit();
+  static void selection_and_n();
   static inline jobs::PoolResult pool_;
   static inline std::vector<int> one_by_one_exits_;
   static inline std::string merged_pool_, merged_one_;
   static inline std::map<std::string, Result> by_label_;
 };
 
-TEST_F(CiSweep, EveryJobRanOnThePoolAndOneByOne) {
+void CiSweep::every_job_ran() {
   EXPECT_EQ(pool_.failed, 0) << (pool_.failures.empty() ? "" : pool_.failures[0]);
   EXPECT_EQ(pool_.ran, static_cast<int>(sweep_jobs(Sweep::Ci, "d", "r").size()));
   for (int code : one_by_one_exits_) EXPECT_EQ(code, 0);
 }
 
-TEST_F(CiSweep, MergingThePoolsResultsEqualsMergingTheJobsRunOneByOne) {
+void CiSweep::merges_equal() {
   const auto a = parse_results(merged_pool_, "pool"), b = parse_results(merged_one_, "one");
   ASSERT_EQ(a.size(), b.size());
   ASSERT_FALSE(a.empty());
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(json_line(without_timing(a[i])), json_line(without_timing(b[i]))) << i;
+}
+
+// Problem 1's neighbour switches make a force jump, so the expected order in
+// dt is 1 (docs/method.md, "Integrator"); the centre of mass, an average over
+// the gas, shows it where E1/E2 (the irregular sideways motion) does not.
+void CiSweep::centre_order() {
+  const double e16 = at("double dt=1/16").num("e_centre_36"), e32 = at("double dt=1/32").num("e_centre_36"),
+               e64 = at("double dt=1/64").num("e_centre_36");
+  EXPECT_LT(e32, e16);
+  EXPECT_LT(e64, e32);
+  const double order = std::log2(e16 / e64) / 2;
+  EXPECT_GT(order, 0.5);
+  EXPECT_LT(order, 2.5);
+}
+
+// The reference (dt/64) has converged: the Richardson differences shrink with
+// dt (order at least 1), and the last of them, which bounds the reference's
+// own error, is small beside the errors it measures. (Not for every measure:
+// the front and the second moments at cycle 36 and E1/E2 at cycle 12 fail this
+// check, docs/performance.md says so and the report prints it.)
+void CiSweep::richardson() {
+  const Result& r = at("double dt=1/16");
+  for (const char* m : {"centre_36", "ratio_36"}) {
+    EXPECT_GE(r.num(std::string("p_") + m), 1.0) << m;
+    EXPECT_LT(r.num(std::string("r_") + m), r.num(std::string("e_") + m) / 5) << m;
+  }
+}
+
+// The 40-bit arithmetic adds nothing visible to the dt error at dt = 1/16.
+void CiSweep::forty_bit() {
+  const Result &d = at("double dt=1/16"), &f = at("native 40-bit dt=1/16");
+  EXPECT_EQ(f.get("precision"), "fixed40");
+  for (const char* m : {"e_centre_36", "e_ratio_36", "e_front_36"}) EXPECT_NEAR(f.num(m), d.num(m), 1e-3 * d.num(m)) << m;
+  EXPECT_NE(f.num("e_ratio_36"), d.num("e_ratio_36"));  // but it is a different computation
+}
+
+void CiSweep::selection_and_n() {
+  const Result &exact = at("exact k nearest dt=1/16"), &cand = at("50 candidates never dt=1/16");
+  EXPECT_EQ(exact.get("reference_rule"), cand.get("reference_rule"));  // both against the exact rule
+  EXPECT_EQ(exact.get("precision"), "modern");
+  const Result &n1 = at("N scale 1"), &n2 = at("N scale 2");
+  EXPECT_EQ(n1.num("points"), 256);
+  EXPECT_GT(n2.num("points"), 4 * 256 - 1);
+  EXPECT_TRUE(std::isfinite(n2.num("v_ratio_36")));
+  EXPECT_FALSE(n2.number.count("e_ratio_36"));  // no reference: values only
+}
+
+// The reduced sweep of `maniac bench accuracy --sweep ci` and what it must show.
+TEST(CiSweep, ReducedSweepOnAPoolAndOneByOne) {
+  CiSweep::run();
+  {
+    SCOPED_TRACE("every job ran");
+    CiSweep::every_job_ran();
+  }
+  {
+    SCOPED_TRACE("merging the pool's results equals merging the jobs run one by one");
+    CiSweep::merges_equal();
+  }
+  if (!CiSweep::pool_.failures.empty()) return;  // the properties need every result
+  {
+    SCOPED_TRACE("centre-of-mass error falls with dt at first order");
+    CiSweep::centre_order();
+  }
+  {
+    SCOPED_TRACE("the reference has converged by Richardson");
+    CiSweep::richardson();
+  }
+  {
+    SCOPED_TRACE("40-bit arithmetic error is below the time step's");
+    CiSweep::forty_bit();
+  }
+  {
+    SCOPED_TRACE("selection and N-study points");
+    CiSweep::selection_and_n();
+  }
+  CiSweep::clean();
 }
 
 }  // namespace
