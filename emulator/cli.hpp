@@ -3,6 +3,11 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <exception>
+
+#include "emulator/input_error.hpp"
 
 namespace maniac {
 
@@ -19,5 +24,22 @@ void register_speed_commands(CLI::App& bench);      // sim/speed/
 
 // Ends the current command with this exit code (and no further message).
 [[noreturn]] inline void exit_with(int code) { throw CLI::RuntimeError(code); }
+
+// Runs a command's body: a located input error exits 2 with its message, any
+// other failure exits 1 named by the command (`maniac WHAT: ...`); exit_with passes.
+template <typename F>
+void guarded(const char* what, F&& body) {
+  try {
+    body();
+  } catch (const CLI::Error&) {
+    throw;
+  } catch (const InputError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    exit_with(2);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "maniac {}: {}\n", what, e.what());
+    exit_with(1);
+  }
+}
 
 }  // namespace maniac

@@ -20,22 +20,6 @@ namespace maniac {
 
 namespace {
 
-// Runs `body`; a located input error exits 2, any other failure 1.
-template <typename F>
-void guarded(const char* what, F&& body) {
-  try {
-    body();
-  } catch (const CLI::Error&) {
-    throw;  // exit_with: the command's own exit code
-  } catch (const InputError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    exit_with(2);
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "maniac {}: {}\n", what, e.what());
-    exit_with(1);
-  }
-}
-
 jobs::PoolResult run_list(const std::string& list, int workers, bool resume) {
   const auto js = jobs::read_job_list(list);
   jobs::PoolOptions po;

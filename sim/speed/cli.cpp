@@ -105,16 +105,7 @@ void register_speed_commands(CLI::App& bench) {
   cmd->add_option("--cycles", o->cycles, "Cycles (default: the scene's)")->check(CLI::Range(0, 100000));
   cmd->add_option("--repeat", o->repeat, "Runs of each, the fastest counts (default 3)")->check(CLI::Range(1, 100));
   cmd->add_flag("--emulator-only", o->emulator_only, "Only the fast emulated run (for valgrind --tool=callgrind)");
-  cmd->callback([o] {
-    try {
-      bench_speed(*o);
-    } catch (const CLI::Error&) {
-      throw;  // exit_with's own
-    } catch (const std::runtime_error& e) {  // InputError included: located messages
-      fmt::print(stderr, "{}\n", e.what());
-      exit_with(2);
-    }
-  });
+  cmd->callback([o] { guarded("bench speed", [&] { bench_speed(*o); }); });
 }
 
 }  // namespace maniac

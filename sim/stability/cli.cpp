@@ -59,7 +59,7 @@ void register_stability_commands(CLI::App& bench) {
     if (a->quick) command += " --quick";
     if (!a->cases.empty()) command += " --cases " + a->cases;
     if (a->emulated_cycles >= 0) command += fmt::format(" --emulated-cycles {}", a->emulated_cycles);
-    try {
+    guarded("bench stability", [&] {
       const sim::stability::StabilityReport r = sim::stability::make_stability_report(o, cases, command, emulated);
       std::filesystem::create_directories(a->out);
       for (const auto& [name, bytes] : r.files) write_file_atomically(a->out + "/" + name, bytes);
@@ -67,15 +67,7 @@ void register_stability_commands(CLI::App& bench) {
       fmt::print("wrote {}/stability.md and {} plots\n", a->out, r.files.size());
       for (const auto& f : r.failures) fmt::print(stderr, "stability: {}\n", f);
       if (!r.failures.empty()) exit_with(1);
-    } catch (const CLI::Error&) {
-      throw;
-    } catch (const InputError& e) {
-      fmt::print(stderr, "{}\n", e.what());
-      exit_with(2);
-    } catch (const std::filesystem::filesystem_error& e) {
-      fmt::print(stderr, "maniac bench stability: {}\n", e.what());
-      exit_with(1);
-    }
+    });
   });
 }
 
