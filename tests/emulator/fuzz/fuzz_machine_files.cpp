@@ -1,6 +1,7 @@
 // Every reader of the machine's files must turn any bytes into either a value
 // or an InputError: no crash, no hang, no other exception. The first byte
-// picks the format.
+// picks the format. A state is sealed first (format 3), so that the fuzzer
+// reaches the entries behind the checksum; format 5 is the file as it comes.
 #include <cstdint>
 #include <string>
 
@@ -9,13 +10,14 @@
 #include "emulator/image.hpp"
 #include "emulator/input_error.hpp"
 #include "emulator/profile.hpp"
+#include "emulator/sealed_file.hpp"
 #include "emulator/state.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
-    switch (data[0] % 5) {
+    switch (data[0] % 6) {
       case 0: {
         const maniac::Image im = maniac::parse_image("fuzz.img", text);
         if (!(maniac::parse_image("again.img", maniac::format_image(im)) == im)) __builtin_trap();
@@ -23,8 +25,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       case 1: maniac::parse_tape("fuzz.tape", text); break;
       case 2: maniac::parse_drum("fuzz.drum", text, 4096); break;
-      case 3: maniac::parse_state("fuzz.state", text); break;
+      case 3: maniac::parse_state("fuzz.state", maniac::seal(text)); break;
       case 4: maniac::parse_profile("fuzz.toml", text); break;
+      case 5: maniac::parse_state("fuzz.state", text); break;
     }
   } catch (const maniac::InputError&) {
   }
