@@ -61,16 +61,19 @@ std::uint64_t ReadAround::draw_gap() {
 std::optional<SpotFailure> ReadAround::access(std::uint32_t address, Nanoseconds clock, std::vector<BitError>& errors) {
   ++accesses_;
   std::optional<SpotFailure> failure;
+  // Spot s is regenerated at s * period + n * raster; its last visit n is the
+  // raster's round if the beam has passed s in it, else the round before (-1
+  // before the first). One division per access instead of one per spot.
   const Nanoseconds raster = spot_period_ * kMemoryWords;
+  const std::int64_t round = clock / raster;
+  const Nanoseconds into_round = clock % raster;
   const int row = static_cast<int>(address / kSide), col = static_cast<int>(address % kSide);
   for (int dr = -1; dr <= 1; ++dr) {
     for (int dc = -1; dc <= 1; ++dc) {
       const int r = row + dr, c = col + dc;
       if ((dr == 0 && dc == 0) || r < 0 || c < 0 || r >= static_cast<int>(kSide) || c >= static_cast<int>(kSide)) continue;
       const auto spot = static_cast<std::uint32_t>(r * static_cast<int>(kSide) + c);
-      // Spot s is regenerated at s * period + n * raster; n is its last visit.
-      const Nanoseconds since = clock - static_cast<Nanoseconds>(spot) * spot_period_;
-      const std::int64_t visit = since < 0 ? -1 : since / raster;
+      const std::int64_t visit = into_round >= static_cast<Nanoseconds>(spot) * spot_period_ ? round : round - 1;
       if (visit != round_[spot]) {
         round_[spot] = visit;
         disturbed_[spot] = 0;
