@@ -123,9 +123,8 @@ JacobianRun::JacobianRun(const Scene& scene) : scene_(scene), geometry_(make_geo
   compute_forces();
 }
 
-double JacobianRun::area(const Cell& c) const {
-  // Half the cross product of the diagonals, from corner 0 (minimum image when periodic).
-  double x[4], y[4];
+// A cell's corners, each the nearest image to corner 0 when periodic.
+void JacobianRun::corners(const Cell& c, double (&x)[4], double (&y)[4]) const {
   for (int k = 0; k < 4; ++k) {
     x[k] = site_x(geometry_, state_, c.corner[k]);
     y[k] = site_y(geometry_, state_, c.corner[k]);
@@ -134,6 +133,12 @@ double JacobianRun::area(const Cell& c) const {
       if (geometry_.periodic_y) y[k] = y[0] + wrap_difference(y[k] - y[0], geometry_.period_y);
     }
   }
+}
+
+double JacobianRun::area(const Cell& c) const {
+  // Half the cross product of the diagonals.
+  double x[4], y[4];
+  corners(c, x, y);
   return 0.5 * ((x[2] - x[0]) * (y[3] - y[1]) - (x[3] - x[1]) * (y[2] - y[0]));
 }
 
@@ -154,14 +159,7 @@ void JacobianRun::compute_forces() {
     const double p = scene_.pressure * std::pow(c.initial_area / j, scene_.gamma);
     pressure_[ci] = p;
     double x[4], y[4];
-    for (int k = 0; k < 4; ++k) {
-      x[k] = site_x(geometry_, state_, c.corner[k]);
-      y[k] = site_y(geometry_, state_, c.corner[k]);
-      if (k > 0) {
-        if (geometry_.periodic_x) x[k] = x[0] + wrap_difference(x[k] - x[0], geometry_.period_x);
-        if (geometry_.periodic_y) y[k] = y[0] + wrap_difference(y[k] - y[0], geometry_.period_y);
-      }
-    }
+    corners(c, x, y);
     for (int k = 0; k < 4; ++k) {
       if (geometry_.image_of(c.corner[k]) != 0) continue;  // the image's force belongs to the mirror gas
       const int next = (k + 1) % 4, prev = (k + 3) % 4;

@@ -46,6 +46,7 @@ class JacobianRun {
 
  private:
   void compute_forces();
+  void corners(const Cell& c, double (&x)[4], double (&y)[4]) const;
 
   Scene scene_;
   Geometry geometry_;

@@ -39,7 +39,9 @@ TEST(Machine, InjectedBitErrorsReachTheAccessHook) {
   m->instruments.on_access = [&](std::uint32_t, bool write) { writes += write ? 1 : 0; };
   while (m->read_around.injected() == 0 && m->orders < 100'000) {
     m->step(1);
-    if (m->read_around.injected() == 0) ASSERT_EQ(writes, 0u);
+    if (m->read_around.injected() == 0) {
+      ASSERT_EQ(writes, 0u);
+    }
   }
   ASSERT_GT(m->read_around.injected(), 0u);
   EXPECT_GE(writes, m->read_around.injected());

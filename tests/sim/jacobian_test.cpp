@@ -87,7 +87,9 @@ TEST(Jacobian, OnlyPointsBesideAMirrorWallHaveWallCells) {
     ++wall_cells;
     EXPECT_EQ(c.gas_share, std::count_if(std::begin(c.corner), std::end(c.corner), [&](std::int32_t q) { return g.image_of(q) == 0; }) == 2 ? 0.5 : 0.25);
     for (std::int32_t q : c.corner)
-      if (g.image_of(q) == 0) EXPECT_TRUE(beside_a_wall(static_cast<std::size_t>(g.point_of(q)))) << "point " << g.point_of(q);
+      if (g.image_of(q) == 0) {
+        EXPECT_TRUE(beside_a_wall(static_cast<std::size_t>(g.point_of(q)))) << "point " << g.point_of(q);
+      }
   }
   // Each side: 14 cells between its 15 rows and 1 at the top corner; the top: 15. None at the floor.
   EXPECT_EQ(wall_cells, 3 * 15);
@@ -110,7 +112,9 @@ TEST(Jacobian, AWallFarFromTheGasChangesNothing) {
     for (int c = 0; c < 40; ++c) a.step(), b.step();
     const State sa = a.state(), sb = b.state();
     ASSERT_GT(*std::min_element(sa.y.begin(), sa.y.end()), mirror.bottom + 1.0) << "the gas stayed clear of the floor";
-    if (which == 1) ASSERT_LT(*std::max_element(sa.y.begin(), sa.y.end()), mirror.top - 1.0) << "and of the raised top";
+    if (which == 1) {
+      ASSERT_LT(*std::max_element(sa.y.begin(), sa.y.end()), mirror.top - 1.0) << "and of the raised top";
+    }
     EXPECT_EQ(sa.x, sb.x) << which;
     EXPECT_EQ(sa.y, sb.y) << which;
     EXPECT_EQ(sa.vy, sb.vy) << which;
