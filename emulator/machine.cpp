@@ -191,15 +191,15 @@ void Machine::fold(std::uint32_t slot) {
 }
 
 void Machine::write(std::uint32_t address, Word w) {
-  memory[address] = wrap(w);
   invalidate(address, kSlots);  // not executing: no order is buffered
+  memory[address] = wrap(w);
 }
 
 bool Machine::apply_read_around(std::uint32_t address, Stop& stop) {
   const auto failure = read_around.access(address, clock, pending_errors_);
   for (const BitError& e : pending_errors_) {
-    memory[e.address] = from_bits(bits(memory[e.address]) ^ (std::uint64_t{1} << (kWordBits - 1 - e.bit)));
     invalidate(e.address, control);
+    memory[e.address] = from_bits(bits(memory[e.address]) ^ (std::uint64_t{1} << (kWordBits - 1 - e.bit)));
     // A lost bit changes the word as a store would: hooks that watch for new code see it.
     if (instruments.on_access) instruments.on_access(e.address, true);
   }

@@ -174,7 +174,9 @@ class Machine {
   // right order of the word being executed is already in the control register
   // (IAS-family machines fetched both orders at once), so when the left order
   // rewrites its own word, the old right order still runs this once.
-  // `executing`: the slot running (kSlots: none). Inline: every store runs it.
+  // `executing`: the slot running (kSlots: none). Called before the word
+  // changes, so a buffered order's operation code (which a stop names) is still
+  // there to keep. Inline: every store runs it.
   void invalidate(std::uint32_t address, std::uint32_t executing) {
     Slot& right = slots_[2 * address + 1];
     slots_[2 * address].op = kStale;
@@ -182,6 +184,7 @@ class Machine {
       right.op = kStale;
     } else if (right.op != kBuffered && right.op != kStale) {
       buffered_op_[2 * address + 1] = right.op;
+      buffered_code_[2 * address + 1] = static_cast<std::uint8_t>(order_at(memory[address], true).code);
       right.op = kBuffered;
     }
   }
@@ -189,11 +192,13 @@ class Machine {
   bool operand_access(std::uint32_t address, bool write, Stop& stop);
   // The stop, explained from the state it left (drum_transfer: an address stop of a drum order).
   Stop stop_detail(StopReason reason, std::uint32_t slot, bool drum_transfer) const;
+  unsigned code_run(std::uint32_t slot) const;
   bool apply_read_around(std::uint32_t address, Stop& stop);
 
   Profile profile_;
   std::array<Slot, kSlots + 1> slots_{};
   std::array<std::uint8_t, kSlots + 1> buffered_op_{};
+  std::array<std::uint8_t, kSlots + 1> buffered_code_{};  // its operation code, for a stop's words
   // The ledger: executions of each slot since its last decode, and the
   // data-dependent time it has charged; `folded` keeps what earlier decodes of
   // a slot charged.

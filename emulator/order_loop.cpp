@@ -165,7 +165,7 @@ Stop Machine::execute(const RunLimits& limits) {
 #define CHARGE() do { t += slots_[pc].cost; ++executions_[pc]; } while (0)
 #define CHARGE_EXTRA(extra) do { const Nanoseconds e_ = (extra); t += e_; extra_time_[pc] += e_; } while (0)
 #define JUMP(target) do { if constexpr (kInstrumented) { if (instruments.record_jumps) jump_sources[jump_count++ % jump_sources.size()] = static_cast<std::uint32_t>(pc); fetch_pending = true; } pc = (target); } while (0)
-  // A store into word x: its orders are decoded again when next executed
+  // A store into word x, made before the word changes: its orders are decoded again when next executed
   // (nothing to do for a word stored into before and not executed since: data).
 #define STORED(x) do { \
     const std::uint32_t w_ = (x); \
@@ -345,8 +345,8 @@ multiply: {
     CHARGE();
     const std::uint32_t x = slots_[pc].address;
     ACCESS(x, true);
-    memory[x] = A;
     STORED(x);
+    memory[x] = A;
     ++pc;
     NEXT();
   }
@@ -412,8 +412,8 @@ drum_transfer: {
       for (std::uint32_t i = 0; i < count; ++i) {
         ACCESS(x + i, drum_reading);
         if (drum_reading) {
-          memory[x + i] = drum.words[drum_address + i];
           STORED(x + i);
+          memory[x + i] = drum.words[drum_address + i];
         } else {
           drum.words[drum_address + i] = memory[x + i];
         }
@@ -430,8 +430,8 @@ drum_transfer: {
     CHARGE();
     const std::uint32_t x = slots_[pc].address;
     ACCESS(x, true);
-    memory[x] = tape.words[tape.position++];
     STORED(x);
+    memory[x] = tape.words[tape.position++];
     ++pc;
     NEXT_CHECKED();
   }
@@ -563,6 +563,13 @@ stopped:
 #undef NEXT
 #undef NEXT_CHECKED
 
+// The operation code of the order that ran at a slot: a right order run from
+// the buffer (its slot left stale: its left order rewrote the word) is the old
+// word's, kept when it was buffered; any other is in memory.
+unsigned Machine::code_run(std::uint32_t slot) const {
+  return slots_[slot].op == kStale ? buffered_code_[slot] : order_at(memory[slot / 2], slot % 2 == 1).code;
+}
+
 // Why the loop stopped, in words, from the machine as the stop left it.
 Stop Machine::stop_detail(StopReason reason, std::uint32_t slot, bool drum_transfer) const {
   Stop stop{reason, slot, {}};
@@ -586,20 +593,19 @@ Stop Machine::stop_detail(StopReason reason, std::uint32_t slot, bool drum_trans
         stop.detail = "control ran past the last word of memory (1777)";
         break;
       }
-      const Order o = order_at(memory[slot / 2], slot % 2 == 1);
       if (drum_transfer) {
         const auto count = static_cast<std::uint32_t>((bits(a) >> kOrderBits) & kAddressMask);
         stop.detail = fmt::format("drum transfer of {} words at {:04o} runs past the end of memory", count, x);
       } else {
-        stop.detail = fmt::format("{} {:04o}: address beyond the {} words of memory", kOrders[o.code].mnemonic, o.address,
-                                  kMemoryWords);
+        stop.detail = fmt::format("{} {:04o}: address beyond the {} words of memory",
+                                  kOrders[code_run(slot)].mnemonic, x, kMemoryWords);
       }
       break;
     }
     case StopReason::IllegalOrder: {
-      const Order o = order_at(memory[slot / 2], slot % 2 == 1);
-      stop.detail = order_info(o.code) == nullptr ? fmt::format("operation code {:03o} is not in the order code", o.code)
-                                                  : fmt::format("character code {} is not on the printer", o.address);
+      const unsigned code = code_run(slot);
+      stop.detail = order_info(code) == nullptr ? fmt::format("operation code {:03o} is not in the order code", code)
+                                                : fmt::format("character code {} is not on the printer", x);
       break;
     }
     default: break;

@@ -28,7 +28,7 @@ std::string decode_text(std::string_view s) {
   return out;
 }
 
-constexpr std::string_view kStateHeader = "maniac-state 2";
+constexpr std::string_view kStateHeader = "maniac-state 3";
 
 std::string slot_text(std::uint32_t slot) { return fmt::format("{} {}", octal(slot / 2, 4), slot % 2 ? 'R' : 'L'); }
 
@@ -71,8 +71,8 @@ struct StateCodec {
       out += fmt::format("folded {} {} {} {} {} {}\n", f.slot, f.time_class, f.executions, f.class_time, f.fetch_time, f.fetches);
     for (std::uint32_t s = 1; s < kSlots; s += 2)
       if (m.slots_[s].op == Machine::kBuffered)
-        out += fmt::format("buffered {} {} {} {} {}\n", s, m.buffered_op_[s], m.slots_[s].address, m.slots_[s].cost,
-                           m.slots_[s].time_class);
+        out += fmt::format("buffered {} {} {} {} {} {}\n", s, m.buffered_op_[s], m.slots_[s].address, m.slots_[s].cost,
+                           m.slots_[s].time_class, m.buffered_code_[s]);
     out += fmt::format("jumps {}", m.jump_count);
     for (auto j : m.jump_sources) out += fmt::format(" {}", j);
     out += "\n";
@@ -80,7 +80,7 @@ struct StateCodec {
   }
 
   static Machine parse(const std::string& file_name, std::string contents) {
-    const TextFile file(file_name, std::string(unseal(file_name, contents, kStateHeader)), "maniac-state", 2);
+    const TextFile file(file_name, std::string(unseal(file_name, contents, kStateHeader)), "maniac-state", 3);
     const auto& lines = file.lines();
     if (lines.empty() || lines[0].fields[0].text != "profile" || lines[0].fields.size() != 2)
       throw InputError({file_name, lines.empty() ? 0 : lines[0].number, 1}, "state does not begin with its profile",
@@ -202,12 +202,13 @@ struct StateCodec {
     }
     for (const TextLine& l : lines) {
       if (l.fields[0].text == "buffered") {
-        file.expect_fields(l, 6, "buffered SLOT OP ADDRESS COST CLASS");
+        file.expect_fields(l, 7, "buffered SLOT OP ADDRESS COST CLASS CODE");
         const auto s = static_cast<std::uint32_t>(num(l, 1, 0, kSlots - 1, "slot"));
         m.buffered_op_[s] = static_cast<std::uint8_t>(num(l, 2, 0, 255, "operation"));
         m.slots_[s] = {static_cast<std::uint32_t>(num(l, 4, 0, 0xffffffff, "cost")),
                        static_cast<std::uint16_t>(num(l, 3, 0, kAddressMask, "address")), Machine::kBuffered,
                        static_cast<std::uint8_t>(num(l, 5, 0, kTimeClassCount - 1, "time class"))};
+        m.buffered_code_[s] = static_cast<std::uint8_t>(num(l, 6, 0, (1u << kOpBits) - 1, "operation code"));
       } else if (l.fields[0].text == "jumps") {
         file.expect_fields(l, 2 + m.jump_sources.size(), "jumps COUNT and 64 slots");
         m.jump_count = static_cast<std::uint32_t>(num(l, 1, 0, 0xffffffff, "count"));

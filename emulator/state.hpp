@@ -1,7 +1,7 @@
 // Saved machine state: everything a run needs to go on exactly as if it had
 // never stopped — memory, registers, control, clock, counters, drum, tape and
 // its position, printer output, read-around counters and their random state,
-// and the time ledger. The format ("maniac-state 2", sealed with a checksum:
+// and the time ledger. The format ("maniac-state 3", sealed with a checksum:
 // emulator/sealed_file.hpp) is in docs/machine.md.
 #pragma once
 

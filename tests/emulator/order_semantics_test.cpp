@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "emulator/state.hpp"
 #include "tests/emulator/machine_fixture.hpp"
 
 namespace maniac::test {
@@ -369,6 +370,34 @@ TEST(SelfRewrite, DrumReadOverItsOwnWord) {
   EXPECT_EQ(run_all(*m).reason, StopReason::Halt);
   EXPECT_EQ(m->memory[30], 1111);
   EXPECT_EQ(m->memory[10], W(O(Op::Halt), O(Op::Load, 21)));
+}
+
+// A stop at the old right order names that order, not what the word now holds
+// (found by fuzz_machine_run: the new word's code was looked up in the order
+// table). 0: STOR 0 | STAR 2000 (A, the new word 0, holds an unknown code).
+// Also after the stop's machine is saved and read again, before the order ran.
+TEST(SelfRewrite, StopAtTheOldRightOrderNamesIt) {
+  const Word unknown = W(raw(0123, 5), raw(0123, 5));
+  for (bool via_state : {false, true}) {
+    SCOPED_TRACE(via_state ? "through a saved state" : "one run");
+    auto m = load({{0, W(O(Op::Store, 0), O(Op::StoreAddrRight, 02000))}});
+    m->a = unknown;
+    if (via_state) {
+      EXPECT_EQ(m->step(1).reason, StopReason::OrderLimit);
+      *m = parse_state("buffered.state", format_state(*m));
+    }
+    const Stop s = run_all(*m);
+    EXPECT_EQ(s.reason, StopReason::AddressOutOfRange);
+    EXPECT_EQ(s.slot, Rt(0));
+    EXPECT_EQ(m->memory[0], unknown);
+    EXPECT_NE(s.detail.find("STAR 2000"), std::string::npos) << s.detail;
+  }
+  // An illegal right order buffered the same way names its own code.
+  auto m = load({{0, W(O(Op::Store, 0), raw(0177, 5))}});
+  m->a = W(O(Op::Halt), raw(0123, 5));
+  const Stop s = run_all(*m);
+  EXPECT_EQ(s.reason, StopReason::IllegalOrder);
+  EXPECT_NE(s.detail.find("177"), std::string::npos) << s.detail;
 }
 
 }  // namespace
