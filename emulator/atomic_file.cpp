@@ -66,7 +66,23 @@ int create_temporary(const std::string& path, const std::filesystem::path& targe
   return fd;
 }
 
-// Flushes, closes and renames the temporary file onto the target.
+// The new name is an entry of the folder: until the folder itself is flushed,
+// a crash after the rename may bring back the old file (or none). A file
+// system that cannot flush a folder says EINVAL; it has nothing to flush.
+void sync_folder(const std::string& path, const std::filesystem::path& target) {
+  const std::string folder = target.has_parent_path() ? target.parent_path().string() : std::string(".");
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) fail("open the folder of", path, errno);
+  if (::fsync(fd) != 0 && errno != EINVAL) {
+    const int err = errno;
+    ::close(fd);
+    fail("flush the folder of", path, err);
+  }
+  ::close(fd);
+}
+
+// Flushes, closes and renames the temporary file onto the target, then flushes
+// the folder that holds the new name.
 void finish(int fd, const std::string& path, const std::filesystem::path& target, const std::string& temp) {
   if (::fsync(fd) != 0 || ::fchmod(fd, 0644) != 0) {
     const int err = errno;
@@ -84,6 +100,7 @@ void finish(int fd, const std::string& path, const std::filesystem::path& target
     ::unlink(temp.c_str());
     fail("rename a temporary file onto", path, err);
   }
+  sync_folder(path, target);
 }
 
 }  // namespace

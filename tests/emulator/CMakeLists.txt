@@ -19,6 +19,10 @@ target_link_libraries(make_order_cases PRIVATE maniac_emulator gmpxx gmp)
 maniac_test(machine_state_tests state_test.cpp formats_test.cpp profile_test.cpp machine_test.cpp)
 target_link_libraries(machine_state_tests PRIVATE maniac_emulator)
 
+# emulator/atomic_file with its own fsync, which sees what is flushed and when.
+maniac_test(atomic_file_tests atomic_file_test.cpp)
+target_link_libraries(atomic_file_tests PRIVATE maniac_emulator)
+
 # `maniac run --checkpoint-every`: killed with SIGKILL and resumed; cut and damaged checkpoints.
 maniac_test(run_checkpoint_tests checkpoint_test.cpp)
 target_link_libraries(run_checkpoint_tests PRIVATE maniac_emulator)
