@@ -14,6 +14,7 @@ namespace {
 struct Entry {
   double x, y;
   std::int32_t site;
+  bool original;  // the point itself, not one of its images or periodic copies
 };
 
 // Sites offered near a point, the best `count` kept in rank order. The same
@@ -40,38 +41,50 @@ class Best {
   std::vector<Key> keys_;
 };
 
-}  // namespace
+// Cells of side `cell` from (x0, y0). An entry past the grid is kept in its
+// border cell, so a square of cells that touches a border holds everything
+// beyond that border too.
+struct Grid {
+  double x0 = 0, y0 = 0, cell = 1;
+  int nx = 1, ny = 1;
+  std::vector<std::int32_t> start;  // cell c holds sorted[start[c] .. start[c + 1])
+  std::vector<Entry> sorted;
 
-CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count, SiteLists& out, int threads,
-                                   double margin) {
-  const int n = static_cast<int>(s.size());
-  out.width = count;
-  out.sites.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(count));
-
-  // Entries: every point, its wall images within the margin of their wall,
-  // and periodic copies within the margin of a periodic side.
-  std::vector<Entry> entries;
-  entries.reserve(static_cast<std::size_t>(n) + static_cast<std::size_t>(n) / 8);
-  for (int j = 0; j < n; ++j) {
-    const double x = s.x[static_cast<std::size_t>(j)], y = s.y[static_cast<std::size_t>(j)];
-    const std::int32_t base = j * g.image_count;
-    entries.push_back({x, y, base});
-    for (int m = 1; m < g.image_count; ++m) {
-      const Image& im = g.images[static_cast<std::size_t>(m)];
-      const bool near_x = !im.mirror_x || std::fabs(x - 0.5 * im.offset_x) < margin;
-      const bool near_y = !im.mirror_y || std::fabs(y - 0.5 * im.offset_y) < margin;
-      if (near_x && near_y) entries.push_back({site_x(g, s, base + m), site_y(g, s, base + m), base + m});
-    }
-    double shift_x = 0.0, shift_y = 0.0;
-    if (g.periodic_x) shift_x = x - g.left < margin ? g.period_x : (g.right - x < margin ? -g.period_x : 0.0);
-    if (g.periodic_y) shift_y = y - g.bottom < margin ? g.period_y : (g.top - y < margin ? -g.period_y : 0.0);
-    if (shift_x != 0.0) entries.push_back({x + shift_x, y, base});
-    if (shift_y != 0.0) entries.push_back({x, y + shift_y, base});
-    if (shift_x != 0.0 && shift_y != 0.0) entries.push_back({x + shift_x, y + shift_y, base});
+  static int along(double v, double origin, double cell, int cells) {
+    const double c = (v - origin) / cell;
+    if (!(c >= 0)) return 0;  // before the grid, or a blown-up point's NaN
+    return c >= cells - 1 ? cells - 1 : static_cast<int>(c);
   }
+  int column(double x) const { return along(x, x0, cell, nx); }
+  int row(double y) const { return along(y, y0, cell, ny); }
+};
 
-  // The grid: about six entries per cell, so one ring around a point's cell
-  // usually certifies its eight on a lattice.
+// The grid spans the entries, but ends a ghost margin past a mirror wall or a
+// periodic side: only a blown-up point gets further, and stretching every cell
+// to reach it would put the whole gas into a few cells (O(N^2) a cycle).
+void clip_to_walls(const Geometry& g, double margin, double& x0, double& x1, double& y0, double& y1) {
+  const double inf = std::numeric_limits<double>::infinity();
+  double lo_x = -inf, hi_x = inf, lo_y = -inf, hi_y = inf;
+  for (const Image& im : g.images) {
+    if (im.wall_count() != 1) continue;
+    if (im.mirror_x) {
+      const double wall = 0.5 * im.offset_x;
+      if (std::fabs(wall - g.left) <= std::fabs(wall - g.right)) lo_x = wall - margin;
+      else hi_x = wall + margin;
+    } else {
+      const double wall = 0.5 * im.offset_y;
+      if (std::fabs(wall - g.bottom) <= std::fabs(wall - g.top)) lo_y = wall - margin;
+      else hi_y = wall + margin;
+    }
+  }
+  if (g.periodic_x) lo_x = g.left - margin, hi_x = g.right + margin;
+  if (g.periodic_y) lo_y = g.bottom - margin, hi_y = g.top + margin;
+  if (std::max(x0, lo_x) <= std::min(x1, hi_x)) x0 = std::max(x0, lo_x), x1 = std::min(x1, hi_x);
+  if (std::max(y0, lo_y) <= std::min(y1, hi_y)) y0 = std::max(y0, lo_y), y1 = std::min(y1, hi_y);
+}
+
+Grid make_grid(const Geometry& g, const std::vector<Entry>& entries, int count, double margin) {
+  Grid grid;
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (const Entry& e : entries) {
     x0 = std::min(x0, e.x);
@@ -79,36 +92,125 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
     y0 = std::min(y0, e.y);
     y1 = std::max(y1, e.y);
   }
+  clip_to_walls(g, margin, x0, x1, y0, y1);
+  // About six entries per cell, so one ring around a point's cell usually
+  // certifies its eight on a lattice.
   const double area = std::max((x1 - x0) * (y1 - y0), 1e-300);
   double cell = std::sqrt(area / static_cast<double>(entries.size()) * 6.0 * std::max(1.0, count / 8.0));
-  if (!(cell > 0)) cell = 1.0;
-  const auto cells_along = [&](double extent) { return std::max(1, std::min(1 << 14, static_cast<int>(extent / cell) + 1)); };
-  const int nx = cells_along(x1 - x0), ny = cells_along(y1 - y0);
-  auto cell_of = [&](double v, double origin, int cells) {
-    return std::clamp(static_cast<int>((v - origin) / cell), 0, cells - 1);
+  if (!(cell > 0) || !std::isfinite(cell)) cell = 1.0;
+  const auto cells_along = [&](double extent) {
+    const double c = extent / cell;
+    return c >= (1 << 14) ? (1 << 14) : std::max(1, static_cast<int>(c) + 1);
   };
-  std::vector<std::int32_t> start(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) + 1, 0);
+  grid.x0 = std::isfinite(x0) ? x0 : 0.0;
+  grid.y0 = std::isfinite(y0) ? y0 : 0.0;
+  grid.cell = cell;
+  grid.nx = cells_along(x1 - x0);
+  grid.ny = cells_along(y1 - y0);
+  grid.start.assign(static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny) + 1, 0);
   std::vector<std::int32_t> home(entries.size());
   for (std::size_t e = 0; e < entries.size(); ++e) {
-    home[e] = cell_of(entries[e].y, y0, ny) * nx + cell_of(entries[e].x, x0, nx);
-    ++start[static_cast<std::size_t>(home[e]) + 1];
+    home[e] = grid.row(entries[e].y) * grid.nx + grid.column(entries[e].x);
+    ++grid.start[static_cast<std::size_t>(home[e]) + 1];
   }
-  for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-  std::vector<Entry> sorted(entries.size());
-  {
-    std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t e = 0; e < entries.size(); ++e) sorted[static_cast<std::size_t>(fill[static_cast<std::size_t>(home[e])]++)] = entries[e];
-  }
+  for (std::size_t c = 1; c < grid.start.size(); ++c) grid.start[c] += grid.start[c - 1];
+  grid.sorted.resize(entries.size());
+  std::vector<std::int32_t> fill(grid.start.begin(), grid.start.end() - 1);
+  for (std::size_t e = 0; e < entries.size(); ++e)
+    grid.sorted[static_cast<std::size_t>(fill[static_cast<std::size_t>(home[e])]++)] = entries[e];
+  return grid;
+}
 
-  std::atomic<int> fallbacks{0};
+// The points, their wall images within the margin of their wall, and
+// periodic copies within the margin of a periodic side.
+std::vector<Entry> make_entries(const Geometry& g, const State& s, double margin) {
+  const int n = static_cast<int>(s.size());
+  std::vector<Entry> entries;
+  entries.reserve(static_cast<std::size_t>(n) + static_cast<std::size_t>(n) / 8);
+  for (int j = 0; j < n; ++j) {
+    const double x = s.x[static_cast<std::size_t>(j)], y = s.y[static_cast<std::size_t>(j)];
+    const std::int32_t base = j * g.image_count;
+    entries.push_back({x, y, base, true});
+    for (int m = 1; m < g.image_count; ++m) {
+      const Image& im = g.images[static_cast<std::size_t>(m)];
+      const bool near_x = !im.mirror_x || std::fabs(x - 0.5 * im.offset_x) < margin;
+      const bool near_y = !im.mirror_y || std::fabs(y - 0.5 * im.offset_y) < margin;
+      if (near_x && near_y) entries.push_back({site_x(g, s, base + m), site_y(g, s, base + m), base + m, false});
+    }
+    double shift_x = 0.0, shift_y = 0.0;
+    if (g.periodic_x) shift_x = x - g.left < margin ? g.period_x : (g.right - x < margin ? -g.period_x : 0.0);
+    if (g.periodic_y) shift_y = y - g.bottom < margin ? g.period_y : (g.top - y < margin ? -g.period_y : 0.0);
+    if (shift_x != 0.0) entries.push_back({x + shift_x, y, base, false});
+    if (shift_y != 0.0) entries.push_back({x, y + shift_y, base, false});
+    if (shift_x != 0.0 && shift_y != 0.0) entries.push_back({x + shift_x, y + shift_y, base, false});
+  }
+  return entries;
+}
+
+// Point i's search past the ghost margin, for a point whose ring search found
+// `count` sites but could not certify them because an image or periodic copy
+// beyond the margin might rank ahead. Every site that can still rank ahead of
+// the count-th lies within `reach` of i, and a site's image m lies within
+// reach of i exactly when the point lies within reach of i's image m (walls
+// are mirrors and periods translations; one cell of slack covers rounding),
+// so squares of cells around i's images hold them all: O(1) work for a
+// point in a gas, not the O(N) of the brute-force search. Returns the number
+// of entries looked at.
+long long search_past_margin(const Geometry& g, const State& s, const Grid& grid, int i, Best& best) {
+  const double quantum = g.metric == Metric::Manhattan ? g.length_quantum : g.area_quantum;
+  const double bound = (best.last().primary + 1.0) * quantum;
+  const double reach = g.metric == Metric::Manhattan ? bound : std::sqrt(bound);
+  const double xi = s.x[static_cast<std::size_t>(i)], yi = s.y[static_cast<std::size_t>(i)];
+  const std::int32_t self = i * g.image_count;
+  long long looked = 0;
+  for (int m = 0; m < g.image_count; ++m) {
+    const Image& im = g.images[static_cast<std::size_t>(m)];
+    const double qx = im.mirror_x ? im.offset_x - xi : xi, qy = im.mirror_y ? im.offset_y - yi : yi;
+    for (int wx = g.periodic_x ? -1 : 0; wx <= (g.periodic_x ? 1 : 0); ++wx)
+      for (int wy = g.periodic_y ? -1 : 0; wy <= (g.periodic_y ? 1 : 0); ++wy) {
+        const double cx = qx + wx * g.period_x, cy = qy + wy * g.period_y;
+        const int gx0 = std::max(0, grid.column(cx - reach) - 1), gx1 = std::min(grid.nx - 1, grid.column(cx + reach) + 1);
+        const int gy0 = std::max(0, grid.row(cy - reach) - 1), gy1 = std::min(grid.ny - 1, grid.row(cy + reach) + 1);
+        for (int gy = gy0; gy <= gy1; ++gy)
+          for (int gx = gx0; gx <= gx1; ++gx) {
+            const int c = gy * grid.nx + gx;
+            for (std::int32_t e = grid.start[static_cast<std::size_t>(c)]; e < grid.start[static_cast<std::size_t>(c) + 1]; ++e) {
+              const Entry& en = grid.sorted[static_cast<std::size_t>(e)];
+              ++looked;
+              if (!en.original) continue;
+              const std::int32_t site = en.site + m;
+              if (site == self) continue;
+              if (raw_primary(g, s, i, site) > (best.last().primary + 1.0) * quantum) continue;
+              best.offer(make_key(g, s, i, site));
+            }
+          }
+      }
+  }
+  return looked;
+}
+
+}  // namespace
+
+CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count, SiteLists& out, int threads,
+                                   double margin) {
+  const int n = static_cast<int>(s.size());
+  out.width = count;
+  out.sites.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(count));
+  const Grid grid = make_grid(g, make_entries(g, s, margin), count, margin);
+  const int nx = grid.nx, ny = grid.ny;
+  const double x0 = grid.x0, y0 = grid.y0, cell = grid.cell;
+
+  std::atomic<int> fallbacks{0}, past_margin{0};
+  std::atomic<long long> looked_at{0};
   const double quantum = g.metric == Metric::Manhattan ? g.length_quantum : g.area_quantum;
   const bool periodic = g.periodic_x || g.periodic_y;
   parallel_for(threads, n, [&](int begin, int end) {
     Best best(count, g.ties);
+    long long looked = 0;
     for (int i = begin; i < end; ++i) {
       best.clear();
       const double xi = s.x[static_cast<std::size_t>(i)], yi = s.y[static_cast<std::size_t>(i)];
-      const int cx = cell_of(xi, x0, nx), cy = cell_of(yi, y0, ny);
+      const int cx = grid.column(xi), cy = grid.row(yi);
       const std::int32_t self = i * g.image_count;
       // Beyond the ghost margin a missing image or periodic copy could hide.
       double ghost_bound = std::numeric_limits<double>::infinity();
@@ -119,7 +221,7 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
       }
       if (g.periodic_x) ghost_bound = std::min(ghost_bound, std::min(xi - g.left, g.right - xi) + margin);
       if (g.periodic_y) ghost_bound = std::min(ghost_bound, std::min(yi - g.bottom, g.top - yi) + margin);
-      bool certified = false;
+      bool certified = false, past = false;
       for (int ring = 0;; ++ring) {
         for (int gy = cy - ring; gy <= cy + ring; ++gy) {
           if (gy < 0 || gy >= ny) continue;
@@ -127,8 +229,10 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
           for (int gx = cx - ring; gx <= cx + ring; gx += (edge_row || ring == 0) ? 1 : 2 * ring) {
             if (gx < 0 || gx >= nx) continue;
             const int c = gy * nx + gx;
-            for (std::int32_t e = start[static_cast<std::size_t>(c)]; e < start[static_cast<std::size_t>(c) + 1]; ++e) {
-              const Entry& en = sorted[static_cast<std::size_t>(e)];
+            const std::int32_t first = grid.start[static_cast<std::size_t>(c)], stop = grid.start[static_cast<std::size_t>(c) + 1];
+            looked += stop - first;
+            for (std::int32_t e = first; e < stop; ++e) {
+              const Entry& en = grid.sorted[static_cast<std::size_t>(e)];
               // Most sites lose on the distance alone, measured from the entry's
               // own copy of the position; one quantum of slack so that no
               // rounding of this shortcut can reject a site the full key keeps.
@@ -146,35 +250,49 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
             }
           }
         }
-        // How far the searched square reaches on each side; no entry lies past the grid.
+        // How far the searched square reaches on each side; a border cell
+        // holds whatever lies past it.
         const double inf = std::numeric_limits<double>::infinity();
         const double left = cx - ring <= 0 ? inf : xi - (x0 + (cx - ring) * cell);
         const double right = cx + ring >= nx - 1 ? inf : x0 + (cx + ring + 1) * cell - xi;
         const double below = cy - ring <= 0 ? inf : yi - (y0 + (cy - ring) * cell);
         const double above = cy + ring >= ny - 1 ? inf : y0 + (cy + ring + 1) * cell - yi;
         const bool everything = left == inf && right == inf && below == inf && above == inf;
-        double reach = std::min(std::min(left, right), std::min(below, above));
-        reach = std::min(reach, ghost_bound);
+        const double square = std::min(std::min(left, right), std::min(below, above));
+        const double reach = std::min(square, ghost_bound);
         // Every site outside has a raw distance >= reach, so a quantised one >= bound.
-        const double bound = reach == std::numeric_limits<double>::infinity()
-                                 ? reach
-                                 : quantise_primary(g, g.metric == Metric::Manhattan ? reach : reach * reach);
+        const double bound = reach == inf ? reach : quantise_primary(g, g.metric == Metric::Manhattan ? reach : reach * reach);
         if (best.full() && best.last().primary < bound) {
           certified = true;
           break;
         }
-        if (everything) break;
+        // Past the ghost margin more rings cannot certify: search the images.
+        if (best.full() && square >= ghost_bound) {
+          past = true;
+          break;
+        }
+        if (everything) {
+          past = best.full();
+          break;
+        }
       }
       std::int32_t* o = out.of(i);
+      if (past) {
+        ++past_margin;
+        looked += search_past_margin(g, s, grid, i, best);
+        certified = true;
+      }
       if (certified) {
         for (int k = 0; k < count; ++k) o[k] = best.keys()[static_cast<std::size_t>(k)].site;
       } else {
         ++fallbacks;
+        looked += static_cast<long long>(n) * g.image_count;
         nearest_by_brute_force(g, s, i, count, o);
       }
     }
+    looked_at += looked;
   });
-  return {fallbacks.load(), cell};
+  return {fallbacks.load(), past_margin.load(), looked_at.load(), cell};
 }
 
 }  // namespace maniac::sim
