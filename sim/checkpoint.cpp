@@ -4,11 +4,14 @@
 
 #include <bit>
 #include <charconv>
+#include <cmath>
 #include <map>
 
 #include "emulator/atomic_file.hpp"
 #include "emulator/input_error.hpp"
 #include "emulator/sealed_file.hpp"
+#include "emulator/word.hpp"
+#include "sim/geometry.hpp"
 
 namespace maniac::sim {
 
@@ -92,8 +95,31 @@ struct SavedField {
   char kind;
   int line;
   std::vector<std::string_view> values;
-  int values_line;  // the line of the first value
+  std::vector<std::pair<int, int>> at;  // each value's line and column
   bool used = false;
+};
+
+// What a run's values may be. A hand-edited file sealed again reads whole and
+// may still hold what no run reaches (a nan position, a negative cycle, a
+// neighbour that is no site): that is refused here, before any of it is used.
+// The records are not checked: a record's diagnostics may be nan by design.
+struct Ranges {
+  int cycles = 0;  // the run's cycles: its cycle is at most this
+  int sites = 0;   // the sites a neighbour list can name (points times images)
+
+  // Empty if the value fits, else what was expected.
+  std::string refuse(std::string_view, double x) const { return std::isfinite(x) ? "" : "a finite number"; }
+  std::string refuse(std::string_view, std::int64_t w) const {
+    return fits(w) ? "" : fmt::format("a 40-bit word, {} to {}", kWordMin, kWordMax);
+  }
+  std::string refuse(std::string_view name, std::int32_t n) const {
+    if (name == "cycle") return n >= 0 && n <= cycles ? "" : fmt::format("a cycle from 0 to {} (the run's cycles)", cycles);
+    if (name == "candidates" || name == "chosen" || name == "first-chosen")
+      return n >= 0 && n < sites ? "" : fmt::format("a site from 0 to {} (the points and their images)", sites - 1);
+    if (name == "bounces" || name == "refreshes") return n >= 0 ? "" : "a count, at least 0";
+    if (name == "tangled-cycle" || name == "tangled-cell") return n >= -1 ? "" : "-1 (the mesh holds) or at least 0";
+    return "";
+  }
 };
 
 // Reads the fields back, each into a list of the size the fresh run (or the
@@ -101,7 +127,8 @@ struct SavedField {
 // wrong kind or size, or left over is an error.
 class Reader final : public StateFields {
  public:
-  Reader(std::string file, std::map<std::string, SavedField, std::less<>>& saved) : file_(std::move(file)), saved_(saved) {}
+  Reader(std::string file, std::map<std::string, SavedField, std::less<>>& saved, const Ranges* ranges = nullptr)
+      : file_(std::move(file)), saved_(saved), ranges_(ranges) {}
   void field(const char* name, std::vector<double>& v) override {
     read(name, 'd', v, [](std::string_view t, double& x) {
       std::uint64_t bits = 0;
@@ -117,6 +144,7 @@ class Reader final : public StateFields {
       if (!f.used) throw InputError({file_, f.line, 1}, fmt::format("field \"{}\" does not belong to this run", name),
                                     "only the fields of the scene's method and precision");
   }
+  int cycle() const { return cycle_; }  // the run's cycle, as read
 
  private:
   template <typename T>
@@ -134,14 +162,21 @@ class Reader final : public StateFields {
       throw InputError({file_, f.line, 1}, fmt::format("field \"{}\" has {} values", name, f.values.size()),
                        fmt::format("{}, as the scene gives", v.size()));
     v.resize(f.values.size());
-    for (std::size_t i = 0; i < v.size(); ++i)
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Location where{file_, f.at[i].first, f.at[i].second};
       if (!parse(f.values[i], v[i]))
-        throw InputError({file_, f.values_line + static_cast<int>(i / kPerLine), 1},
-                         fmt::format("value \"{}\" of field \"{}\"", f.values[i], name),
+        throw InputError(where, fmt::format("value \"{}\" of field \"{}\"", f.values[i], name),
                          kind == 'd' ? "16 hexadecimal digits (the bits of a double)" : "a decimal integer");
+      if (const std::string expected = ranges_ ? ranges_->refuse(name, v[i]) : ""; !expected.empty())
+        throw InputError(where, fmt::format("value \"{}\" of field \"{}\" is {}", f.values[i], name, v[i]), expected);
+    }
+    if constexpr (std::is_same_v<T, std::int32_t>)
+      if (std::string_view(name) == "cycle" && v.size() == 1) cycle_ = v[0];
   }
   std::string file_;
   std::map<std::string, SavedField, std::less<>>& saved_;
+  const Ranges* ranges_;
+  int cycle_ = -1;
 };
 
 // The file's lines, numbered, for a located reading.
@@ -258,7 +293,7 @@ NativeRun parse_checkpoint(const std::string& file_name, const std::string& cont
     scene_text += '\n';
   }
   std::map<std::string, SavedField, std::less<>> fields, record_fields_saved;
-  int record_count = -1;
+  int record_count = -1, records_line = 0;
   while (!lines.done()) {
     const std::string_view line = lines.next("a field");
     const auto parts = split(line);
@@ -267,6 +302,7 @@ NativeRun parse_checkpoint(const std::string& file_name, const std::string& cont
       if (std::from_chars(parts[1].data(), parts[1].data() + parts[1].size(), n).ptr != parts[1].data() + parts[1].size() || n < 1)
         throw InputError({file_name, lines.number(), 9}, fmt::format("bad records \"{}\"", parts[1]), "a whole number, at least 1");
       record_count = n;
+      records_line = lines.number();
       continue;
     }
     std::size_t count = 0;
@@ -274,13 +310,15 @@ NativeRun parse_checkpoint(const std::string& file_name, const std::string& cont
         std::from_chars(parts[3].data(), parts[3].data() + parts[3].size(), count).ptr != parts[3].data() + parts[3].size())
       throw InputError({file_name, lines.number(), 1}, fmt::format("line is \"{}\"", line.substr(0, 60)), "field NAME d|i|w COUNT, or records N");
     auto& into = record_count < 0 ? fields : record_fields_saved;
-    SavedField f{parts[2][0], lines.number(), {}, lines.number() + 1};
+    SavedField f{parts[2][0], lines.number(), {}, {}};
     while (f.values.size() < count) {
-      const auto values = split(lines.next("the field's values"));
+      const std::string_view values_line = lines.next("the field's values");
+      const auto values = split(values_line);
       if (values.empty() || values.size() > static_cast<std::size_t>(kPerLine) || f.values.size() + values.size() > count)
         throw InputError({file_name, lines.number(), 1}, fmt::format("{} values on a line of field \"{}\"", values.size(), parts[1]),
                          fmt::format("up to {} a line, {} in all", kPerLine, count));
       f.values.insert(f.values.end(), values.begin(), values.end());
+      for (const std::string_view v : values) f.at.emplace_back(lines.number(), static_cast<int>(v.data() - values_line.data()) + 1);
     }
     if (!into.emplace(std::string(parts[1]), std::move(f)).second)
       throw InputError({file_name, lines.number(), 1}, fmt::format("field \"{}\" given twice", parts[1]), "each field once");
@@ -294,9 +332,14 @@ NativeRun parse_checkpoint(const std::string& file_name, const std::string& cont
       throw InputError({file_name, 0, 0}, fmt::format("its scene does not load: {}", e.what()), "the scene the run was started with");
     }
   }();
-  Reader reader(file_name, fields);
+  const Geometry geometry = make_geometry(run.scene);
+  const Ranges ranges{cycles, static_cast<int>(run.simulation->state().size()) * geometry.image_count};
+  Reader reader(file_name, fields, &ranges);
   run.simulation->fields(reader);
   reader.check_all_used();
+  if (record_count != reader.cycle() + 1)
+    throw InputError({file_name, records_line, 9}, fmt::format("records {}, but the run is at cycle {}", record_count, reader.cycle()),
+                     fmt::format("one record a cycle from cycle 0: records {}", reader.cycle() + 1));
   run.summary.records.assign(static_cast<std::size_t>(record_count), Record{});
   Reader record_reader(file_name, record_fields_saved);
   record_fields(record_reader, run.summary.records);

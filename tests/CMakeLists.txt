@@ -6,7 +6,7 @@ function(maniac_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MANIAC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
-  if(MANIAC_SANITIZE)
+  if(MANIAC_SANITIZE OR MANIAC_FUZZ)  # the fuzz build is sanitized too, and runs the suite in CI
     target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/lsan_suppressions.cpp)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MANIAC_HOME=${PROJECT_SOURCE_DIR}")

@@ -181,7 +181,8 @@ TEST(ArithmeticReference, MachineOrdersAgainstGmp) {
     const Stop s = m->step(1);
     Gmp::set(z.a, x);
     Gmp::set(z.b, y);
-    const auto where = [&] { return ::testing::Message() << kOrders[static_cast<int>(op)].mnemonic << " " << x << ", " << y; };
+    // x and y by copy: clang 14 (the sanitized CI build) cannot capture structured bindings.
+    const auto where = [&, x = x, y = y] { return ::testing::Message() << kOrders[static_cast<int>(op)].mnemonic << " " << x << ", " << y; };
     switch (op) {
       case Op::Add:
       case Op::Sub:

@@ -89,6 +89,57 @@ TEST(NativeCheckpoint, CutDamagedOrMisfittedFileIsRejected) {
   EXPECT_NE(message(seal(body + "field extra i 1\n7\n")).find("field \"extra\" does not belong to this run"), std::string::npos);
 }
 
+// The first value of field `name` in a checkpoint's body replaced by `value`.
+std::string with_value(std::string body, const std::string& name, const std::string& value) {
+  const size_t header = body.find("\nfield " + name + " ");
+  const size_t first = body.find('\n', header + 1) + 1;
+  body.replace(first, body.find_first_of(" \n", first) - first, value);
+  return seal(body);
+}
+
+// A file sealed again after a hand edit reads whole, so its values must be
+// checked against what a run can hold before the run takes them up.
+TEST(NativeCheckpoint, ValuesNoRunHoldsAreRejected) {
+  for (const char* precision : {"", "fixed40"}) {
+    SCOPED_TRACE(precision);
+    NativeRun run = start({"problem1", precision, 3});
+    continue_run(*run.simulation, run.summary, 2, {});
+    const std::string good = format_checkpoint(run);
+    const std::string body = good.substr(0, good.rfind("checksum "));
+    ASSERT_EQ(message(seal(body)), "accepted");
+    const auto error = [](const std::string& m) { return m.substr(m.find("error:")); };
+    EXPECT_EQ(error(message(with_value(body, "cycle", "-1"))),
+              "error: value \"-1\" of field \"cycle\" is -1 (expected a cycle from 0 to 3 (the run's cycles))");
+    EXPECT_EQ(error(message(with_value(body, "cycle", "4"))),
+              "error: value \"4\" of field \"cycle\" is 4 (expected a cycle from 0 to 3 (the run's cycles))");
+    EXPECT_EQ(error(message(with_value(body, "cycle", "1"))),
+              "error: records 3, but the run is at cycle 1 (expected one record a cycle from cycle 0: records 2)");
+    EXPECT_EQ(error(message(with_value(body, "chosen", "-2"))).find("error: value \"-2\" of field \"chosen\" is -2 (expected a site from 0 to "),
+              0u);
+    EXPECT_EQ(error(message(with_value(body, "bounces", "-1"))),
+              "error: value \"-1\" of field \"bounces\" is -1 (expected a count, at least 0)");
+    if (*precision) {
+      EXPECT_EQ(error(message(with_value(body, "x", "549755813888"))),
+                "error: value \"549755813888\" of field \"x\" is 549755813888 (expected a 40-bit word, -549755813888 to "
+                "549755813887)");
+      EXPECT_EQ(message(with_value(body, "x", "-549755813888")), "accepted");
+    } else {
+      EXPECT_EQ(error(message(with_value(body, "x", "7ff8000000000000"))),
+                "error: value \"7ff8000000000000\" of field \"x\" is nan (expected a finite number)");
+      EXPECT_EQ(error(message(with_value(body, "vy", "fff0000000000000"))),
+                "error: value \"fff0000000000000\" of field \"vy\" is -inf (expected a finite number)");
+      // A record's diagnostics may be nan by design (min-jacobian outside the mesh method).
+      EXPECT_EQ(message(with_value(body, "record.energy", "7ff8000000000000")), "accepted");
+    }
+  }
+  NativeRun mesh = start({"jacobian", "", 3});
+  continue_run(*mesh.simulation, mesh.summary, 1, {});
+  const std::string good = format_checkpoint(mesh);
+  const std::string body = good.substr(0, good.rfind("checksum "));
+  EXPECT_NE(message(with_value(body, "tangled-cell", "-2")).find("(expected -1 (the mesh holds) or at least 0)"), std::string::npos);
+  EXPECT_EQ(message(with_value(body, "tangled-cell", "-1")), "accepted");
+}
+
 // `maniac native` killed at a random moment and resumed, as a user would.
 class NativeKill : public ::testing::TestWithParam<Kind> {};
 
