@@ -108,14 +108,15 @@ void Machine::set_profile(Profile p) {
   for (unsigned code = 0; code < decoding_.size(); ++code) {
     const OrderInfo* info = order_info(code);
     if (info == nullptr || info->operand == Operand::Character) {
-      decoding_[code] = {0, 0, static_cast<std::uint8_t>(TimeClass::Halt), kElsewhere};
+      decoding_[code] = {0, 0, static_cast<std::uint8_t>(TimeClass::Halt), kElsewhere, kPatchNone};
       continue;
     }
     const bool shift = info->time_class == TimeClass::Shift;
     const bool memory_operand = info->operand == Operand::Memory || info->operand == Operand::JumpTarget;
-    decoding_[code] = {static_cast<std::uint32_t>(order_time(profile_, info->op, 0)),
-                       static_cast<std::uint32_t>(shift ? profile_.shift_per_place : 0),
-                       static_cast<std::uint8_t>(info->time_class), memory_operand ? kMemoryOperand : kPlain};
+    const auto per_address = static_cast<std::uint32_t>(shift ? profile_.shift_per_place : 0);
+    decoding_[code] = {static_cast<std::uint32_t>(order_time(profile_, info->op, 0)), per_address,
+                       static_cast<std::uint8_t>(info->time_class), memory_operand ? kMemoryOperand : kPlain,
+                       per_address != 0 ? kPatchNone : memory_operand ? kPatchGoodAddress : kPatchAny};
   }
   read_around = read_around.restarted(profile_);
   for (std::uint32_t s = 0; s <= kSlots; ++s) {
@@ -125,6 +126,7 @@ void Machine::set_profile(Profile p) {
     }
     slots_[s] = decode(s);
   }
+  decoded_.fill(1);
 }
 
 void Machine::load(const Image& image) {
@@ -135,7 +137,7 @@ void Machine::load(const Image& image) {
   // pay the same fetch): charged here, as a fetch of the starting order.
   if (image.start_right) {
     clock = profile_.fetch;
-    folded_.push_back({control, slots_[control].time_class, 0, 0, profile_.fetch, 1});
+    add_share(folded_, {control, slots_[control].time_class, 0, 0, profile_.fetch, 1});
   }
 }
 
@@ -153,9 +155,10 @@ void Machine::reset() {
   jump_sources.fill(0);
   executions_.fill(0);
   extra_time_.fill(0);
-  folded_.clear();
+  folded_ = {};
   read_around = read_around.restarted(profile_);
   for (std::uint32_t s = 0; s <= kSlots; ++s) slots_[s] = decode(s);
+  decoded_.fill(1);
 }
 
 Machine::Slot Machine::decode_elsewhere(std::uint32_t slot, Order o) const {
@@ -185,7 +188,7 @@ Machine::Folded Machine::share_of(std::uint32_t slot, const Slot& decoded, std::
 
 void Machine::fold(std::uint32_t slot) {
   if (executions_[slot] == 0 && extra_time_[slot] == 0) return;
-  folded_.push_back(share_of(slot, slots_[slot], executions_[slot], extra_time_[slot], profile_.fetch));
+  add_share(folded_, share_of(slot, slots_[slot], executions_[slot], extra_time_[slot], profile_.fetch));
   executions_[slot] = 0;
   extra_time_[slot] = 0;
 }
@@ -229,19 +232,20 @@ bool Machine::operand_access(std::uint32_t address, bool write, Stop& stop) {
   return stopping;
 }
 
+void Machine::add_share(Breakdown& b, const Folded& f) {
+  b.class_orders[f.time_class] += f.executions;
+  b.class_time[f.time_class] += f.class_time;
+  b.fetch_time += f.fetch_time;
+  b.fetches += f.fetches;
+  b.slot_orders[f.slot] += f.executions;
+  b.slot_time[f.slot] += f.class_time + f.fetch_time;
+}
+
 Breakdown Machine::breakdown() const {
-  Breakdown b;
-  const auto add = [&](const Folded& f) {
-    b.class_orders[f.time_class] += f.executions;
-    b.class_time[f.time_class] += f.class_time;
-    b.fetch_time += f.fetch_time;
-    b.fetches += f.fetches;
-    b.slot_orders[f.slot] += f.executions;
-    b.slot_time[f.slot] += f.class_time + f.fetch_time;
-  };
+  Breakdown b = folded_;
   for (std::uint32_t s = 0; s <= kSlots; ++s)
-    if (executions_[s] != 0 || extra_time_[s] != 0) add(share_of(s, slots_[s], executions_[s], extra_time_[s], profile_.fetch));
-  for (const Folded& f : folded_) add(f);
+    if (executions_[s] != 0 || extra_time_[s] != 0)
+      add_share(b, share_of(s, slots_[s], executions_[s], extra_time_[s], profile_.fetch));
   return b;
 }
 

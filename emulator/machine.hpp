@@ -163,11 +163,16 @@ class Machine {
   // What decoding needs of each operation code under the profile (set_profile
   // fills it): order_time(op, address) = time + per_address * address.
   static constexpr std::uint8_t kPlain = 0, kMemoryOperand = 1, kElsewhere = 2;
+  // What an address-modify order may do to the decode of an order it changes:
+  // nothing but set the new address (its time does not depend on it), the
+  // same if the new address is in memory, or leave it to be decoded again.
+  static constexpr std::uint8_t kPatchNone = 0, kPatchAny = 1, kPatchGoodAddress = 2;
   struct Decoding {
     std::uint32_t time;
     std::uint32_t per_address;  // a shift's time per place
     std::uint8_t time_class;
     std::uint8_t check;
+    std::uint8_t patch;
   };
   std::array<Decoding, 256> decoding_{};
   // A word was written. Its orders are decoded again when next executed. The
@@ -187,6 +192,7 @@ class Machine {
       buffered_code_[2 * address + 1] = static_cast<std::uint8_t>(order_at(memory[address], true).code);
       right.op = kBuffered;
     }
+    decoded_[address] = right.op == kBuffered;
   }
   void fold(std::uint32_t slot);  // move a slot's counts into the ledger before its cost changes
   bool operand_access(std::uint32_t address, bool write, Stop& stop);
@@ -197,11 +203,14 @@ class Machine {
 
   Profile profile_;
   std::array<Slot, kSlots + 1> slots_{};
+  // Whether a word may have a decoded slot: 0 means both are stale, so a store
+  // into a data word is one test (set with every decode, cleared by invalidate).
+  std::array<std::uint8_t, kMemoryWords> decoded_{};
   std::array<std::uint8_t, kSlots + 1> buffered_op_{};
   std::array<std::uint8_t, kSlots + 1> buffered_code_{};  // its operation code, for a stop's words
   // The ledger: executions of each slot since its last decode, and the
-  // data-dependent time it has charged; `folded` keeps what earlier decodes of
-  // a slot charged.
+  // data-dependent time it has charged; `folded_` keeps what earlier decodes
+  // of the slots charged.
   std::array<std::uint64_t, kSlots + 1> executions_{};
   std::array<Nanoseconds, kSlots + 1> extra_time_{};
   // What a slot has charged, split for the breakdown. Folded entries keep the
@@ -216,7 +225,11 @@ class Machine {
   };
   static Folded share_of(std::uint32_t slot, const Slot& decoded, std::uint64_t executions, Nanoseconds extra,
                          Nanoseconds fetch);
-  std::vector<Folded> folded_;
+  static void add_share(Breakdown& b, const Folded& f);
+  // What earlier decodes charged, summed as the breakdown sums it: bounded (a
+  // total per time class and per slot), however often the program rewrites
+  // its orders.
+  Breakdown folded_;
   std::vector<BitError> pending_errors_;
   // The order loop's dispatch: what runs each operation and each slot (a
   // label's address in the loop, or a handler's number under switch

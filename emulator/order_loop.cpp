@@ -169,7 +169,7 @@ Stop Machine::execute(const RunLimits& limits) {
   // (nothing to do for a word stored into before and not executed since: data).
 #define STORED(x) do { \
     const std::uint32_t w_ = (x); \
-    if (slots_[2 * w_].op != kStale || slots_[2 * w_ + 1].op != kStale) { \
+    if (decoded_[w_]) { \
       invalidate(w_, static_cast<std::uint32_t>(pc)); \
       if constexpr (!kInstrumented) { \
         handles_[2 * w_] = handle_of_op_[kStale]; \
@@ -177,26 +177,24 @@ Stop Machine::execute(const RunLimits& limits) {
       } \
     } \
   } while (0)
-  // An address-modify order changed one address field of word x: the other
-  // order is as it was. The changed one, when its time does not depend on its
-  // address and the new address is good, is the same decode with the new
-  // address, made here; otherwise (a shift, a stop, a right order already
-  // fetched with its left one) it is decoded again when it next runs.
-#define ADDRESS_STORED(x, half) do { \
+  // An address-modify order put `address` in one address field of word x: the
+  // other order is as it was. The changed one, when its time does not depend
+  // on its address and the new address is good (Decoding::patch), is the same
+  // decode with the new address, made here; otherwise (a shift, a stop, a
+  // right order already fetched with its left one) it is decoded again when
+  // it next runs.
+#define ADDRESS_STORED(x, half, address) do { \
     const std::uint32_t word_ = (x); \
-    const std::uint32_t s_ = 2 * word_ + (half); \
-    Slot& slot_ = slots_[s_]; \
-    const std::uint32_t address_ = order_at(memory[word_], (half) == 1).address; \
-    const bool same_time_ = slot_.op < kOpCount && decoding_[slot_.op].check != kElsewhere && \
-                            decoding_[slot_.op].per_address == 0 && \
-                            (decoding_[slot_.op].check != kMemoryOperand || address_ < kMemoryWords); \
-    if (same_time_ && !((half) == 1 && pc == 2 * word_)) { \
-      slot_.address = static_cast<std::uint16_t>(address_); \
-    } else if ((half) == 1 && pc == 2 * word_) { \
+    const std::uint32_t address_ = (address); \
+    Slot& slot_ = slots_[2 * word_ + (half)]; \
+    const std::uint8_t patch_ = decoding_[slot_.op].patch; \
+    if ((half) == 1 && pc == 2 * word_) { \
       STORED(word_); \
+    } else if (patch_ == kPatchAny || (patch_ == kPatchGoodAddress && address_ < kMemoryWords)) { \
+      slot_.address = static_cast<std::uint16_t>(address_); \
     } else if (slot_.op != kStale) { \
       slot_.op = kStale; \
-      if constexpr (!kInstrumented) handles_[s_] = handle_of_op_[kStale]; \
+      if constexpr (!kInstrumented) handles_[2 * word_ + (half)] = handle_of_op_[kStale]; \
     } \
   } while (0)
   // A slot decoded again; what it charged under its old decode is kept apart
@@ -210,6 +208,7 @@ Stop Machine::execute(const RunLimits& limits) {
       RESTORE(); \
     } \
     slots_[s_] = fresh_; \
+    decoded_[s_ / 2] = 1; \
   } while (0)
 #define STOP_HERE(why) (reason = (why), stop_slot = static_cast<std::uint32_t>(pc))
   goto begin;
@@ -249,11 +248,29 @@ dispatch:
   }
   WRAPPED_TO_A(hLoadNeg, arith::neg(memory[x]))
   WRAPPED_TO_A(hLoadAbs, arith::abs(memory[x]))
-  WRAPPED_TO_A(hAdd, arith::add(A, memory[x]))
-  WRAPPED_TO_A(hSub, arith::sub(A, memory[x]))
-  WRAPPED_TO_A(hAddAbs, arith::add(A, memory[x] < 0 ? -memory[x] : memory[x]))  // |-1| = 1 is exact in the 64-bit sum
-  WRAPPED_TO_A(hSubAbs, arith::sub(A, memory[x] < 0 ? -memory[x] : memory[x]))
 #undef WRAPPED_TO_A
+  // Sums: exact in 64 bits; wrapped (arith::add's result) only when they leave
+  // the word, which is rare, so the common path is the add and one range test.
+#define SUM_TO_A(h, sum) \
+  ORDER(h) { \
+    CHARGE(); \
+    const std::uint32_t x = slots_[pc].address; \
+    ACCESS(x, false); \
+    const std::int64_t s_ = (sum); \
+    if (!fits(s_)) [[unlikely]] { \
+      A = wrap(s_); \
+      if (NOTE_OVERFLOW()) goto overflowed; \
+    } else { \
+      A = s_; \
+    } \
+    ++pc; \
+    NEXT(); \
+  }
+  SUM_TO_A(hAdd, A + memory[x])
+  SUM_TO_A(hSub, A - memory[x])
+  SUM_TO_A(hAddAbs, A + (memory[x] < 0 ? -memory[x] : memory[x]))  // |-1| = 1 is exact in the 64-bit sum
+  SUM_TO_A(hSubAbs, A - (memory[x] < 0 ? -memory[x] : memory[x]))
+#undef SUM_TO_A
   ORDER(hLoadNegAbs) {
     CHARGE();
     const std::uint32_t x = slots_[pc].address;
@@ -350,14 +367,18 @@ multiply: {
     ++pc;
     NEXT();
   }
-  // Ap->S(x), Ap'->S(x): one address field of M(x) from the low 12 bits of A.
+  // Ap->S(x), Ap'->S(x): one address field of M(x) from the low 12 bits of A
+  // (with_address, done in place: both fields lie below the sign bit, so the
+  // word's sign extension is untouched).
 #define ADDRESS_STORE(h, half) \
   ORDER(h) { \
     CHARGE(); \
     const std::uint32_t x = slots_[pc].address; \
     ACCESS(x, true); \
-    memory[x] = with_address(memory[x], (half) == 1, static_cast<std::uint32_t>(bits(A))); \
-    ADDRESS_STORED(x, half); \
+    constexpr unsigned shift_ = (half) == 1 ? 0 : kOrderBits; \
+    const auto address = static_cast<std::uint32_t>(A) & kAddressMask; \
+    memory[x] = (memory[x] & ~(Word{kAddressMask} << shift_)) | (Word{address} << shift_); \
+    ADDRESS_STORED(x, half, address); \
     ++pc; \
     NEXT(); \
   }

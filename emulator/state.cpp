@@ -67,8 +67,14 @@ struct StateCodec {
       if (m.executions_[s] != 0 || m.extra_time_[s] != 0)
         out += fmt::format("ledger {} {} {} {} {}\n", s, m.executions_[s], m.extra_time_[s], m.slots_[s].cost,
                            m.slots_[s].time_class);
-    for (const auto& f : m.folded_)
-      out += fmt::format("folded {} {} {} {} {} {}\n", f.slot, f.time_class, f.executions, f.class_time, f.fetch_time, f.fetches);
+    const Breakdown& f = m.folded_;
+    for (std::size_t c = 0; c < f.class_orders.size(); ++c)
+      if (f.class_orders[c] != 0 || f.class_time[c] != 0)
+        out += fmt::format("folded-class {} {} {}\n", c, f.class_orders[c], f.class_time[c]);
+    if (f.fetches != 0 || f.fetch_time != 0) out += fmt::format("folded-fetches {} {}\n", f.fetches, f.fetch_time);
+    for (std::uint32_t s = 0; s <= kSlots; ++s)
+      if (f.slot_orders[s] != 0 || f.slot_time[s] != 0)
+        out += fmt::format("folded-slot {} {} {}\n", s, f.slot_orders[s], f.slot_time[s]);
     for (std::uint32_t s = 1; s < kSlots; s += 2)
       if (m.slots_[s].op == Machine::kBuffered)
         out += fmt::format("buffered {} {} {} {} {} {}\n", s, m.buffered_op_[s], m.slots_[s].address, m.slots_[s].cost,
@@ -175,12 +181,20 @@ struct StateCodec {
                           static_cast<std::uint64_t>(num(l, 2, 0, kMax, "count")), num(l, 3, 0, kMax, "time"),
                           static_cast<std::uint32_t>(num(l, 4, 0, 0xffffffff, "cost")),
                           static_cast<std::uint8_t>(num(l, 5, 0, kTimeClassCount - 1, "time class"))});
-      } else if (key == "folded") {
-        need(7, "folded SLOT CLASS EXECUTIONS CLASS-TIME FETCH-TIME FETCHES");
-        m.folded_.push_back({static_cast<std::uint32_t>(num(l, 1, 0, kSlots, "slot")),
-                             static_cast<std::uint8_t>(num(l, 2, 0, kTimeClassCount - 1, "time class")),
-                             static_cast<std::uint64_t>(num(l, 3, 0, kMax, "count")), num(l, 4, 0, kMax, "time"),
-                             num(l, 5, 0, kMax, "time"), static_cast<std::uint64_t>(num(l, 6, 0, kMax, "count"))});
+      } else if (key == "folded-class") {
+        need(4, "folded-class CLASS ORDERS TIME");
+        const auto c = static_cast<std::size_t>(num(l, 1, 0, kTimeClassCount - 1, "time class"));
+        m.folded_.class_orders[c] = static_cast<std::uint64_t>(num(l, 2, 0, kMax, "count"));
+        m.folded_.class_time[c] = num(l, 3, 0, kMax, "time");
+      } else if (key == "folded-fetches") {
+        need(3, "folded-fetches FETCHES TIME");
+        m.folded_.fetches = static_cast<std::uint64_t>(num(l, 1, 0, kMax, "count"));
+        m.folded_.fetch_time = num(l, 2, 0, kMax, "time");
+      } else if (key == "folded-slot") {
+        need(4, "folded-slot SLOT ORDERS TIME");
+        const auto s = static_cast<std::size_t>(num(l, 1, 0, kSlots, "slot"));
+        m.folded_.slot_orders[s] = static_cast<std::uint64_t>(num(l, 2, 0, kMax, "count"));
+        m.folded_.slot_time[s] = num(l, 3, 0, kMax, "time");
       } else if (key == "buffered" || key == "jumps") {
         continue;  // applied once memory is decoded, below
       } else {
@@ -188,6 +202,7 @@ struct StateCodec {
       }
     }
     for (std::uint32_t s = 0; s <= kSlots; ++s) m.slots_[s] = m.decode(s);
+    m.decoded_.fill(1);
     // Executions counted under a decode the memory no longer holds are folded,
     // just as the uninterrupted run folds them when it decodes the slot again.
     for (const Ledger& e : ledger) {
@@ -197,7 +212,7 @@ struct StateCodec {
         m.extra_time_[e.slot] = e.extra;
       } else {
         const Machine::Slot counted{e.cost, 0, 0, e.cls};
-        m.folded_.push_back(Machine::share_of(e.slot, counted, e.executions, e.extra, m.profile_.fetch));
+        Machine::add_share(m.folded_, Machine::share_of(e.slot, counted, e.executions, e.extra, m.profile_.fetch));
       }
     }
     for (const TextLine& l : lines) {
