@@ -256,14 +256,20 @@ std::string stale_section(const Options& o, StabilityReport&) {
   const std::vector<double> dts = o.quick ? std::vector<double>{1.0 / 16} : std::vector<double>{1.0 / 8, 1.0 / 16, 1.0 / 32};
   const auto rows = stale_candidates(p1, dts, time, o.threads);
   std::string md = fmt::format("### Stale candidates\n\nProblem 1 to t = {}, the 1953 rule (candidates never re-chosen) against "
-                               "re-choosing them whenever a point has moved half a spacing since its last choice.\n\n", time);
-  Table t{{"dt", "candidates", "first miss: cycle (t)", "first pair nearer than h/10: cycle (t)", "smallest distance", "points missing at the end",
-           "E1/E2 at t = 6.25", "stopped"},
+                               "re-choosing them whenever a point has moved half a spacing since its last choice. "
+                               "A point between two lattice neighbours: a triangle of three points that were corners of one "
+                               "lattice square at cycle 0 (two sides and a diagonal) has turned over (signed area no longer "
+                               "positive).\n\n", time);
+  Table t{{"dt", "candidates", "first miss: cycle (t)", "first pair nearer than h/10: cycle (t)",
+           "first point between two lattice neighbours: cycle (t)", "smallest distance", "points missing at the end",
+           "inverted triangles at the end", "E1/E2 at t = 6.25", "stopped"},
           {}};
   const auto when = [](int c, double dt) { return c < 0 ? std::string("none") : fmt::format("{} ({:.2f})", c, c * dt); };
   for (const StaleRow& r : rows)
-    t.rows.push_back({dt_name(r.dt), r.refresh, when(r.first_miss, r.dt), when(r.first_close, r.dt), fix(r.rmin, 3),
-                      std::to_string(r.misses_end), fix(r.ratio_report, 5), r.stopped.empty() ? "no" : r.stopped});
+    t.rows.push_back({dt_name(r.dt), r.refresh, when(r.first_miss, r.dt), when(r.first_close, r.dt),
+                      when(r.first_inverted, r.dt), fix(r.rmin, 3), std::to_string(r.misses_end),
+                      fmt::format("{} of {}", r.inverted_end, r.triangles), fix(r.ratio_report, 5),
+                      r.stopped.empty() ? "no" : r.stopped});
   md += t.markdown() + "\n";
   const RefreshCost cost = refresh_cost(p1, 200);
   md += fmt::format("Cost, measured in the same run ({} cycles each, no diagnostics, CPU of this shared machine): {:.0f} us a cycle "
