@@ -188,22 +188,28 @@ void write_report(const std::string& merged, const std::string& dir, const std::
   if (ns.size() >= 2) {
     const Result& top = *ns.back();
     md += fmt::format("## N study (modern mode, exact 8 nearest, dt = 1/16; differences from the largest, N = {})\n\n", top.num("points"));
-    md += "| N | run time (s) | E1/E2 @36 | |diff| | centre y @36 | |diff| | front @36 | |diff| | moments @36 | |diff| |\n"
-          "|---|---|---|---|---|---|---|---|---|---|\n";
+    md += "Run time per point per cycle: the run's CPU seconds / (N x steps); about constant when the search scales linearly "
+          "(a vessel s times larger runs s times more steps, so the whole run costs N^1.5).\n\n";
+    md += "| N | steps | run time (s) | us / point / cycle | energy / N @36 | E1/E2 @36 | |diff| | centre y @36 | |diff| | front @36 | |diff| | "
+          "moments @36 | |diff| |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     Scatter plot;
     plot.title = fmt::format("Modern mode, N study: difference from N = {} (fixed k = 8)", top.num("points"));
     plot.x_label = "points N (x axis: N, not run time)";
     plot.y_label = "|Q(N) - Q(N max)| at cycle 36 (scaled)";
     const char* keys[] = {"v_ratio_36", "v_cy_36", "v_front_36", "v_moments_36"};
     const char* names[] = {"E1/E2 (relative)", "centre y / s", "front / s", "moments / s^2 (relative)"};
+    auto difference = [&](const Result& a, const Result& b, int k) {
+      const double d = std::fabs(a.num(keys[k]) - b.num(keys[k]));
+      return (k == 0 || k == 3) ? d / std::fabs(b.num(keys[k])) : d;
+    };
     for (int k = 0; k < 4; ++k) plot.series.push_back({names[k], {}, {}, report::palette(static_cast<std::size_t>(k))});
     for (const Result* r : ns) {
-      std::string row = fmt::format("| {} | {} ", r->num("points"), num(r->num("seconds"), "{:.3f}"));
+      const double per_point = r->num("seconds") / (r->num("points") * r->num("steps")) * 1e6;
+      std::string row = fmt::format("| {} | {} | {} | {} | {} ", r->num("points"), r->num("steps"), num(r->num("seconds"), "{:.3f}"),
+                                    num(per_point, "{:.2f}"), num(r->num("v_energy_36"), "{:.4g}"));
       for (int k = 0; k < 4; ++k) {
-        const double v = r->num(keys[k]), ref = top.num(keys[k]);
-        double d = std::fabs(v - ref);
-        if (k == 0 || k == 3) d /= std::fabs(ref);
-        row += fmt::format("| {} | {} ", num(v, "{:.5g}"), r == &top ? "-" : num(d));
+        const double d = difference(*r, top, k);
+        row += fmt::format("| {} | {} ", num(r->num(keys[k]), "{:.5g}"), r == &top ? "-" : num(d));
         if (r != &top) {
           plot.series[static_cast<std::size_t>(k)].x.push_back(r->num("points"));
           plot.series[static_cast<std::size_t>(k)].y.push_back(d);
@@ -211,9 +217,30 @@ void write_report(const std::string& merged, const std::string& dir, const std::
       }
       md += row + "|\n";
     }
+    // The floor (method-notes fact 6): with k fixed, refining N need not make
+    // the answer settle. Drawn for each measure at what the last doubling of
+    // the vessel (4 times the points) still changed: a difference from the
+    // largest N that stays at that level as N grows is the floor; one that
+    // falls below it is still converging.
+    std::size_t last = ns.size() - 2;
+    for (std::size_t i = 0; i + 1 < ns.size(); ++i)
+      if (ns[i + 1]->num("time_scale") == 2 * ns[i]->num("time_scale")) last = i;
+    const Result &coarse = *ns[last], &fine = *ns[last + 1];
+    md += fmt::format("\nChange between successive N (|Q(N) - Q(next N)|, same scaling), from N = {} up:\n\n", ns.front()->num("points"));
+    for (int k = 0; k < 4; ++k) {
+      std::string steps;
+      for (std::size_t i = 0; i + 1 < ns.size(); ++i) steps += (i ? ", " : "") + num(difference(*ns[i], *ns[i + 1], k));
+      plot.floor_y.push_back(difference(coarse, fine, k));
+      plot.floor_colours.push_back(report::palette(static_cast<std::size_t>(k)));
+      md += fmt::format("* {}: {}\n", names[k], steps);
+    }
+    plot.floor_label = fmt::format("floor: change N {} -> {}", coarse.num("points"), fine.num("points"));
     write_file_atomically(dir + "/wp-n-study.png", render_scatter_png(plot));
-    md += "\nDiagram: `wp-n-study.png`. With k = 8 fixed, more points do not converge to the continuum (method-notes fact 6): "
-          "the differences are to be read as the size of the floor, not chased.\n";
+    md += fmt::format("\nDiagram: `wp-n-study.png`. Dotted, in each measure's colour: the change of the last doubling of the vessel "
+                      "(N = {} to {}). With k = 8 fixed, refining N need not converge (method-notes fact 6): a measure whose "
+                      "differences stay at its dotted line as N grows has reached that floor (to be reported, not chased); one whose "
+                      "differences fall below it is still converging in N.\n",
+                      coarse.num("points"), fine.num("points"));
   }
   write_file_atomically(dir + "/report.md", md);
 }

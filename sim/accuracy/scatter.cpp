@@ -111,9 +111,11 @@ std::string render_scatter_png(const Scatter& p) {
   cairo_rectangle(cr, left, top, right - left, bottom - top);
   cairo_clip(cr);
   // The reference's own error: dotted.
-  for (double f : p.floor_y) {
+  for (std::size_t k = 0; k < p.floor_y.size(); ++k) {
+    const double f = p.floor_y[k];
     if (!usable(f, p.log_y)) continue;
-    cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
+    const report::Colour c = k < p.floor_colours.size() ? p.floor_colours[k] : report::Colour{0.4, 0.4, 0.4};
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
     const double dots[] = {2, 4};
     cairo_set_dash(cr, dots, 2, 0);
     cairo_move_to(cr, left, Y(f));

@@ -22,6 +22,7 @@ struct Scatter {
   std::vector<ScatterSeries> series;
   std::vector<double> front_x, front_y;  // the Pareto front, drawn as steps; may be empty
   std::vector<double> floor_y;           // horizontal dotted lines (a reference's own error); may be empty
+  std::vector<report::Colour> floor_colours;  // one per floor line; empty: all grey
   std::string floor_label;
   bool log_y = true;
   int width = 980, height = 620;
