@@ -148,6 +148,21 @@ std::string time_step_section(const Options& o, StabilityReport&) {
                     "time with dt = 1/16 and {:.3f} with dt = 1/64 (fitted while the largest lies between 1e-7 and 0.1): a "
                     "physical instability (a lattice held only by repulsion has no shear stiffness to spare), not the step's.\n\n",
                     g16, g64);
+  const std::vector<double> energy_dts = o.quick ? std::vector<double>{1.0 / 16, 1.0 / 32}
+                                                 : std::vector<double>{1.0 / 8, 1.0 / 16, 1.0 / 32, 1.0 / 64, 1.0 / 128};
+  const auto energy = leapfrog_energy_error(lattice, 0.01, energy_dts, 16.0);
+  md += "The leapfrog's own energy error, without switching or one-sided forces: the same standing wave (amplitude 0.01) to "
+        "t = 16, about one period; the largest |E(t) - E(0)| over the run against the wave's energy, and the order between "
+        "successive dt (2 for a second-order method).\n\n";
+  Table et{{"dt", "C = c dt / h", "cycles", "max abs(E(t) - E(0)) / wave energy", "order against the previous dt",
+            "points whose lists changed"},
+           {}};
+  for (std::size_t i = 0; i < energy.size(); ++i) {
+    const EnergyErrorRow& r = energy[i];
+    et.rows.push_back({dt_name(r.dt), fix(c.c * r.dt, 4), std::to_string(r.cycles), fmt::format("{:.3e}", r.error),
+                       i == 0 ? "-" : fix(std::log2(energy[i - 1].error / r.error), 2), std::to_string(r.neighbour_changes)});
+  }
+  md += et.markdown() + "\n";
   const Scene p1 = scene_named("problem1");
   std::vector<double> dts;
   for (double m : {1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 20.0, 24.0, 32.0}) dts.push_back(m / 16);

@@ -65,6 +65,34 @@ SoundSpeed calibrate_sound_speed(const Scene& lattice_scene, double amplitude, d
   return out;
 }
 
+std::vector<EnergyErrorRow> leapfrog_energy_error(const Scene& lattice_scene, double amplitude, const std::vector<double>& dts,
+                                                  double time) {
+  Scene s = lattice_scene;
+  s.record = {Diagnostic::Energy, Diagnostic::NeighbourChanges};
+  s.shifts.clear();
+  const double at_rest = NeighbourPlan(s).record().energy;
+  const Lattice lat = make_lattice(s);
+  const double k = 2 * std::numbers::pi / (s.top - s.bottom);
+  for (std::size_t i = 0; i < lat.state.size(); ++i)
+    s.shifts.push_back({static_cast<int>(i), 0.0, amplitude * std::sin(k * (lat.state.y[i] - s.bottom)), 0.0, 0.0, 0});
+  std::vector<EnergyErrorRow> rows;
+  for (double dt : dts) {
+    s.dt = dt;
+    NeighbourPlan plan(s);
+    const double e0 = plan.record().energy;
+    EnergyErrorRow row{dt, static_cast<int>(std::lround(time / dt)), 0.0, 0};
+    for (int c = 0; c < row.cycles; ++c) {
+      plan.step();
+      const Record r = plan.record();
+      row.error = std::max(row.error, std::abs(r.energy - e0));
+      row.neighbour_changes = r.neighbour_changes;
+    }
+    row.error /= e0 - at_rest;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 LatticeThreshold lattice_threshold(const Scene& lattice_scene, double amplitude, int cycles, int bisections) {
   Scene s = lattice_scene;
   s.record.clear();

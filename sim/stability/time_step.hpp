@@ -38,6 +38,20 @@ LatticeThreshold lattice_threshold(const Scene& lattice, double amplitude, int c
 // unstable to shear, so this rate is physical and does not depend on dt.
 double noise_growth(const Scene& lattice, double noise, double dt, double time);
 
+// The leapfrog's own energy error, apart from neighbour switching and
+// one-sided forces: the standing wave of calibrate_sound_speed on the periodic
+// lattice (Euclidean ranking: the lists never change, every pair acts both
+// ways) run to `time` at each dt; the largest |E(t) - E(0)| over the run,
+// against the wave's energy (E(0) less the resting lattice's).
+struct EnergyErrorRow {
+  double dt = 0;
+  int cycles = 0;
+  double error = 0;          // max |E(t) - E(0)| / wave energy
+  int neighbour_changes = 0;  // points whose lists changed by the end (0: no switching)
+};
+std::vector<EnergyErrorRow> leapfrog_energy_error(const Scene& lattice, double amplitude, const std::vector<double>& dts,
+                                                  double time);
+
 struct StepRow {
   double dt = 0;
   int cycles = 0;

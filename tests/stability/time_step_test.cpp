@@ -26,6 +26,22 @@ TEST(TimeStep, SoundSpeedIsTheLatticesLongitudinalOne) {
   EXPECT_NEAR(c.c, std::sqrt(s.a / s.mass) * std::sin(kh / 2) / (kh / 2), 2e-3);
 }
 
+// Without switching and with every pair acting both ways, the energy error
+// is the leapfrog's own: second order in dt.
+TEST(TimeStep, WithoutSwitchingTheEnergyErrorIsSecondOrder) {
+  const auto rows = leapfrog_energy_error(scene("stress-lattice"), 0.01, {1.0 / 16, 1.0 / 32, 1.0 / 64}, 16.0);
+  ASSERT_EQ(rows.size(), 3u);
+  for (const EnergyErrorRow& r : rows) {
+    EXPECT_EQ(r.neighbour_changes, 0) << r.dt;
+    EXPECT_GT(r.error, 0) << r.dt;
+    EXPECT_LT(r.error, 1e-2) << r.dt;
+  }
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double order = std::log2(rows[i - 1].error / rows[i].error);
+    EXPECT_NEAR(order, 2.0, 0.2) << rows[i].dt;
+  }
+}
+
 // The highest frequency is that wave at k h = pi: omega_max = 2 sqrt(a / m) / h,
 // so the leapfrog's omega dt <= 2 holds up to dt = h sqrt(m / a) = 1.
 TEST(TimeStep, TheLeapfrogThresholdIsWhereTheHighestModeReachesOmegaDtTwo) {
