@@ -194,6 +194,19 @@ class Machine {
     }
     decoded_[address] = right.op == kBuffered;
   }
+  // Word w about to be stored over slot s's word: true if s then needs no
+  // decode, being stale already or holding w's operation with a time that does
+  // not depend on the address (its new address is set here, as a decode would
+  // set it); false: decode it again. Inline: every store into code runs it.
+  bool same_operation(std::uint32_t s, Word w) {
+    Slot& slot = slots_[s];
+    if (slot.op == kStale) return true;
+    const Order o = order_at(w, s % 2 == 1);
+    const std::uint8_t patch = decoding_[slot.op].patch;
+    if (o.code != slot.op || !(patch == kPatchAny || (patch == kPatchGoodAddress && o.address < kMemoryWords))) return false;
+    slot.address = o.address;
+    return true;
+  }
   void fold(std::uint32_t slot);  // move a slot's counts into the ledger before its cost changes
   bool operand_access(std::uint32_t address, bool write, Stop& stop);
   // The stop, explained from the state it left (drum_transfer: an address stop of a drum order).

@@ -362,7 +362,18 @@ multiply: {
     CHARGE();
     const std::uint32_t x = slots_[pc].address;
     ACCESS(x, true);
-    STORED(x);
+    // The program rewrites whole orders with new addresses (no index
+    // registers): where a decoded slot keeps its operation, the new address
+    // is all a decode would change. Only for a word that has run as code: a
+    // data word's slots (decoded at the load, never run) go stale at its
+    // first store, and later stores into it are one test.
+    if (decoded_[x]) {
+      if (pc / 2 != x && (executions_[2 * x] | executions_[2 * x + 1]) != 0 && same_operation(2 * x, A) &&
+          same_operation(2 * x + 1, A))
+        decoded_[x] = slots_[2 * x].op != kStale || slots_[2 * x + 1].op != kStale;
+      else
+        STORED(x);
+    }
     memory[x] = A;
     ++pc;
     NEXT();

@@ -372,6 +372,39 @@ TEST(SelfRewrite, DrumReadOverItsOwnWord) {
   EXPECT_EQ(m->memory[10], W(O(Op::Halt), O(Op::Load, 21)));
 }
 
+// How the 1953 programs step through a table: a whole order word stored over
+// code that has run, with the same operations and new addresses. The next
+// run of the word takes the new addresses (the loop patches the decoded
+// slots instead of decoding again); a shift's new count, which its time
+// depends on, is decoded again and timed by it.
+//   0: JMPL 10    10: <old word>, its right order JMPL 1    1: LOAD 40 | STOR 10
+//   2: LOAD 102 | JMPL 10       3: HALT       40: <new word>, its right order JMPL 3
+std::unique_ptr<Machine> rewritten(Word old_word, Word new_word) {
+  return load({{0, W(O(Op::JumpLeft, 10))},
+               {1, W(O(Op::Load, 040), O(Op::Store, 10))},
+               {2, W(O(Op::Load, 0102), O(Op::JumpLeft, 10))},
+               {3, W(O(Op::Halt))},
+               {10, old_word},
+               {040, new_word},
+               {0100, 5},
+               {0101, 7},
+               {0102, 3}});
+}
+TEST(SelfRewrite, AStoredOrderWithTheSameOperationTakesItsNewAddress) {
+  auto m = rewritten(W(O(Op::Load, 0100), O(Op::JumpLeft, 1)), W(O(Op::Load, 0101), O(Op::JumpLeft, 3)));
+  EXPECT_EQ(run_all(*m).reason, StopReason::Halt);
+  EXPECT_EQ(m->a, 7);  // LOAD 101, not LOAD 100
+  EXPECT_EQ(m->orders, 10u);
+}
+TEST(SelfRewrite, AStoredShiftWithANewCountIsTimedByIt) {
+  auto m = rewritten(W(O(Op::ShiftLeft, 1), O(Op::JumpLeft, 1)), W(O(Op::ShiftLeft, 5), O(Op::JumpLeft, 3)));
+  EXPECT_EQ(run_all(*m).reason, StopReason::Halt);
+  EXPECT_EQ(m->a, 3 << 5);
+  const Profile& p = m->profile();
+  EXPECT_EQ(m->breakdown().class_time[static_cast<int>(TimeClass::Shift)],
+            order_time(p, Op::ShiftLeft, 1) + order_time(p, Op::ShiftLeft, 5));
+}
+
 // A stop at the old right order names that order, not what the word now holds
 // (found by fuzz_machine_run: the new word's code was looked up in the order
 // table). 0: STOR 0 | STAR 2000 (A, the new word 0, holds an unknown code).
