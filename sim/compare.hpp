@@ -2,11 +2,14 @@
 // the two runs of one scene are (the divergence is reported, not hidden).
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <functional>
 #include <vector>
 
 #include "sim/scene.hpp"
+
+namespace CLI {
+class App;
+}
 
 namespace maniac::sim {
 
