@@ -8,12 +8,15 @@
 #include <stdexcept>
 
 #include "emulator/atomic_file.hpp"
+#include "sim/fixed40.hpp"
+#include "sim/programs/jacobian40.hpp"
 
 namespace maniac::sim {
 
 namespace {
-// E1, E2 are words at the energy scale 2^18 (sim/fixed40.hpp).
-constexpr int kEnergyScale = 18;
+// E1, E2 are words at the program's energy scale: 2^18 for the neighbour
+// programs (sim/fixed40.hpp), 2^12 for the Jacobian program (jacobian40.hpp).
+int energy_scale(const std::string& program) { return program == "jacobian" ? jac40::kEnergy : scale40::kEnergy; }
 }
 
 Trace make_trace(const ProgramComparison& pc) {
@@ -26,10 +29,10 @@ std::string format_trace(const Trace& t) {
   std::string out = "maniac-trace 1\n";
   out += fmt::format("program {}\nscene {}\nprofile {}\n", t.program, t.scene, t.profile);
   out += "; cycle  E1 (octal word)  E2 (octal word)  E1 (decimal)  E2 (decimal)  time (ns)  orders  checksum (hex)\n";
+  const int scale = energy_scale(t.program);
   for (const TraceLine& l : t.lines)
     out += fmt::format("{} {:014o} {:014o} {:.17g} {:.17g} {} {} {:016x}\n", l.cycle, bits(l.e1), bits(l.e2),
-                       std::ldexp(to_fraction(l.e1), kEnergyScale), std::ldexp(to_fraction(l.e2), kEnergyScale), l.time, l.orders,
-                       l.checksum);
+                       std::ldexp(to_fraction(l.e1), scale), std::ldexp(to_fraction(l.e2), scale), l.time, l.orders, l.checksum);
   return out;
 }
 
@@ -72,7 +75,8 @@ Trace parse_trace(const std::string& text, const std::string& file) {
         fail("cannot read '" + line + "'");
       }
       // The decimals are for readers; they must say what the words say.
-      if (std::stod(d1) != std::ldexp(to_fraction(l.e1), kEnergyScale) || std::stod(d2) != std::ldexp(to_fraction(l.e2), kEnergyScale))
+      const int scale = energy_scale(t.program);
+      if (std::stod(d1) != std::ldexp(to_fraction(l.e1), scale) || std::stod(d2) != std::ldexp(to_fraction(l.e2), scale))
         fail("a decimal does not match its word");
       t.lines.push_back(l);
     }
