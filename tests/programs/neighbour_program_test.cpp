@@ -7,7 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <sstream>
 
 #include "emulator/cli.hpp"
 #include "emulator/home.hpp"
@@ -16,6 +19,7 @@
 #include "sim/geometry.hpp"
 #include "sim/programs/jacobian_program.hpp"
 #include "sim/programs/trace.hpp"
+#include "sim/simulation.hpp"
 
 namespace maniac::sim {
 namespace {
@@ -321,6 +325,28 @@ TEST(JacobianTrace, MatchesItsRun) {
   const ProgramComparison pc = compare_jacobian(s, golden.profile, s.cycles);
   ASSERT_GE(pc.cycles.size(), 70u);
   EXPECT_EQ(compare_traces(golden, make_trace(pc)), "");
+}
+
+// The decimals are the energies themselves: each trace's E1 and E2 at cycle 1
+// within 1 % of the double-precision run of the same scene (the neighbour
+// programs keep E at 2^18, the Jacobian program at 2^12).
+TEST(Traces, DecimalEnergiesAreTheScenesEnergies) {
+  for (const char* name : {"problem1", "jacobian"}) {
+    SCOPED_TRACE(name);
+    std::ifstream in(home_path(std::string("traces/") + name + ".trace"));
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto at = text.find("\n1 ");
+    ASSERT_NE(at, std::string::npos);
+    std::istringstream line(text.substr(at + 1));
+    std::string cycle, w1, w2;
+    double e1 = 0, e2 = 0;
+    line >> cycle >> w1 >> w2 >> e1 >> e2;
+    auto sim = make_simulation(problem(name));
+    sim->step();
+    const Record r = sim->record();
+    EXPECT_NEAR(e1, r.e1, 0.01 * std::abs(r.e1));
+    EXPECT_NEAR(e2, r.e2, 0.01 * std::abs(r.e2));
+  }
 }
 
 TEST(NeighbourTrace, AChangedRunIsCaught) {
