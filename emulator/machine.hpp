@@ -202,10 +202,14 @@ class Machine {
     Slot& slot = slots_[s];
     if (slot.op == kStale) return true;
     const Order o = order_at(w, s % 2 == 1);
-    const std::uint8_t patch = decoding_[slot.op].patch;
-    if (o.code != slot.op || !(patch == kPatchAny || (patch == kPatchGoodAddress && o.address < kMemoryWords))) return false;
+    if (o.code != slot.op || !patchable(slot.op, o.address)) return false;
     slot.address = o.address;
     return true;
+  }
+  // Whether a slot holding `op` takes a new address without a decode (Decoding::patch).
+  bool patchable(std::uint8_t op, std::uint32_t address) const {
+    const std::uint8_t patch = decoding_[op].patch;
+    return patch == kPatchAny || (patch == kPatchGoodAddress && address < kMemoryWords);
   }
   void fold(std::uint32_t slot);  // move a slot's counts into the ledger before its cost changes
   bool operand_access(std::uint32_t address, bool write, Stop& stop);

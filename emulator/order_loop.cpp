@@ -187,10 +187,9 @@ Stop Machine::execute(const RunLimits& limits) {
     const std::uint32_t word_ = (x); \
     const std::uint32_t address_ = (address); \
     Slot& slot_ = slots_[2 * word_ + (half)]; \
-    const std::uint8_t patch_ = decoding_[slot_.op].patch; \
     if ((half) == 1 && pc == 2 * word_) { \
       STORED(word_); \
-    } else if (patch_ == kPatchAny || (patch_ == kPatchGoodAddress && address_ < kMemoryWords)) { \
+    } else if (patchable(slot_.op, address_)) { \
       slot_.address = static_cast<std::uint16_t>(address_); \
     } else if (slot_.op != kStale) { \
       slot_.op = kStale; \
