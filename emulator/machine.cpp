@@ -108,23 +108,24 @@ void Machine::set_profile(Profile p) {
   for (unsigned code = 0; code < decoding_.size(); ++code) {
     const OrderInfo* info = order_info(code);
     if (info == nullptr || info->operand == Operand::Character) {
-      decoding_[code] = {0, 0, static_cast<std::uint8_t>(TimeClass::Halt), kElsewhere, kPatchNone};
+      decoding_[code] = {0, 0, static_cast<std::uint8_t>(TimeClass::Halt), kElsewhere};
+      readdress_below_[code] = 0;
       continue;
     }
     const bool shift = info->time_class == TimeClass::Shift;
     const bool memory_operand = info->operand == Operand::Memory || info->operand == Operand::JumpTarget;
     const auto per_address = static_cast<std::uint32_t>(shift ? profile_.shift_per_place : 0);
     decoding_[code] = {static_cast<std::uint32_t>(order_time(profile_, info->op, 0)), per_address,
-                       static_cast<std::uint8_t>(info->time_class), memory_operand ? kMemoryOperand : kPlain,
-                       per_address != 0 ? kPatchNone : memory_operand ? kPatchGoodAddress : kPatchAny};
+                       static_cast<std::uint8_t>(info->time_class), memory_operand ? kMemoryOperand : kPlain};
+    readdress_below_[code] = static_cast<std::uint16_t>(per_address != 0 ? 0 : memory_operand ? kMemoryWords : kAddressMask + 1);
   }
   read_around = read_around.restarted(profile_);
   for (std::uint32_t s = 0; s <= kSlots; ++s) {
-    if (slots_[s].op == kBuffered) {  // the right order already fetched stays; only its time changes
-      slots_[s].cost = static_cast<std::uint32_t>(order_time(profile_, static_cast<Op>(buffered_op_[s]), slots_[s].address));
+    if (cells_[s].slot.op == kBuffered) {  // the right order already fetched stays; only its time changes
+      cells_[s].slot.cost = static_cast<std::uint32_t>(order_time(profile_, static_cast<Op>(buffered_op_[s]), cells_[s].slot.address));
       continue;
     }
-    slots_[s] = decode(s);
+    cells_[s].slot = decode(s);
   }
   decoded_.fill(1);
 }
@@ -137,7 +138,7 @@ void Machine::load(const Image& image) {
   // pay the same fetch): charged here, as a fetch of the starting order.
   if (image.start_right) {
     clock = profile_.fetch;
-    add_share(folded_, {control, slots_[control].time_class, 0, 0, profile_.fetch, 1});
+    add_share(folded_, {control, cells_[control].slot.time_class, 0, 0, profile_.fetch, 1});
   }
 }
 
@@ -153,11 +154,11 @@ void Machine::reset() {
   warnings.clear();
   jump_count = 0;
   jump_sources.fill(0);
-  executions_.fill(0);
+  for (auto& c : cells_) c.executions = 0;
   extra_time_.fill(0);
   folded_ = {};
   read_around = read_around.restarted(profile_);
-  for (std::uint32_t s = 0; s <= kSlots; ++s) slots_[s] = decode(s);
+  for (std::uint32_t s = 0; s <= kSlots; ++s) cells_[s].slot = decode(s);
   decoded_.fill(1);
 }
 
@@ -165,9 +166,9 @@ Machine::Slot Machine::decode_elsewhere(std::uint32_t slot, Order o) const {
   const Nanoseconds fetch = (slot % 2 == 0) ? profile_.fetch : 0;
   const OrderInfo* info = order_info(o.code);
   if (info == nullptr || (info->operand == Operand::Character && !charset::valid(o.address)))
-    return {static_cast<std::uint32_t>(fetch), o.address, kIllegal, static_cast<std::uint8_t>(TimeClass::Halt)};
-  return {static_cast<std::uint32_t>(order_time(profile_, info->op, o.address) + fetch), o.address, o.code,
-          static_cast<std::uint8_t>(info->time_class)};
+    return {fetch, o.address, kIllegal, static_cast<std::uint8_t>(TimeClass::Halt), 0, static_cast<std::uint16_t>(slot)};
+  return {order_time(profile_, info->op, o.address) + fetch, o.address, o.code, static_cast<std::uint8_t>(info->time_class),
+          0, static_cast<std::uint16_t>(slot)};
 }
 
 Machine::Folded Machine::share_of(std::uint32_t slot, const Slot& decoded, std::uint64_t executions, Nanoseconds extra,
@@ -187,9 +188,9 @@ Machine::Folded Machine::share_of(std::uint32_t slot, const Slot& decoded, std::
 }
 
 void Machine::fold(std::uint32_t slot) {
-  if (executions_[slot] == 0 && extra_time_[slot] == 0) return;
-  add_share(folded_, share_of(slot, slots_[slot], executions_[slot], extra_time_[slot], profile_.fetch));
-  executions_[slot] = 0;
+  if (cells_[slot].executions == 0 && extra_time_[slot] == 0) return;
+  add_share(folded_, share_of(slot, cells_[slot].slot, cells_[slot].executions, extra_time_[slot], profile_.fetch));
+  cells_[slot].executions = 0;
   extra_time_[slot] = 0;
 }
 
@@ -244,8 +245,8 @@ void Machine::add_share(Breakdown& b, const Folded& f) {
 Breakdown Machine::breakdown() const {
   Breakdown b = folded_;
   for (std::uint32_t s = 0; s <= kSlots; ++s)
-    if (executions_[s] != 0 || extra_time_[s] != 0)
-      add_share(b, share_of(s, slots_[s], executions_[s], extra_time_[s], profile_.fetch));
+    if (cells_[s].executions != 0 || extra_time_[s] != 0)
+      add_share(b, share_of(s, cells_[s].slot, cells_[s].executions, extra_time_[s], profile_.fetch));
   return b;
 }
 

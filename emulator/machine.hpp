@@ -25,6 +25,10 @@
 
 namespace maniac {
 
+namespace monitor {
+class History;
+}
+
 inline constexpr std::uint32_t kSlots = 2 * kMemoryWords;
 
 enum class StopReason : std::uint8_t {
@@ -61,13 +65,19 @@ struct RunLimits {
 struct Instruments {
   std::bitset<kSlots + 1> breakpoints;
   std::bitset<kMemoryWords> watch_reads, watch_writes;
-  // Called before each order, with the slot about to execute.
+  // Called before each order in words hook_first_word..hook_last_word
+  // (kMemoryWords: control past the last word), with the slot about to execute.
   std::function<void(std::uint32_t slot)> before_order;
+  std::uint32_t hook_first_word = 0, hook_last_word = kMemoryWords;
+  // The last orders run, with A, R and the clock before each: recorded by the
+  // loop itself before each order, a hook's call saved.
+  monitor::History* history = nullptr;
   // Called on every operand access (fetches are not operand accesses).
   std::function<void(std::uint32_t address, bool write)> on_access;
   bool record_jumps = false;  // keep the last 64 jump sources
   bool active() const {
-    return breakpoints.any() || watch_reads.any() || watch_writes.any() || before_order || on_access || record_jumps;
+    return breakpoints.any() || watch_reads.any() || watch_writes.any() || before_order || on_access || record_jumps ||
+           history != nullptr;
   }
 };
 
@@ -133,48 +143,66 @@ class Machine {
   friend struct StateCodec;
 
   struct Slot {
-    std::uint32_t cost;     // nanoseconds, fetch included for a left order
+    Nanoseconds cost;       // fetch included for a left order; 64 bits so the loop adds it to the clock from memory
     std::uint16_t address;
     std::uint8_t op;        // an Op, or one of the k* pseudo-operations below
     std::uint8_t time_class;
+    std::uint16_t readdress_below = 0;  // readdress_below_ of the operation: kept here, where the loop reads the slot
+    std::uint16_t number = 0;           // the slot's own: 2 * word + half (the loop's control register is its cell)
   };
+  // What the order loop reads for a slot, together: a 32-byte cell, so the
+  // loop's control register is a pointer to it and an ordinary order touches
+  // one cache line (handle first: the dispatch is `jmp *(cell)`).
+  struct alignas(32) Cell {
+    std::uintptr_t handle;     // what runs the slot in the fast loops (a label's address, or a handler's number)
+    Slot slot;
+    std::uint64_t executions;  // since the slot's last decode: the ledger
+  };
+  static_assert(sizeof(Cell) == 32, "two cells to a cache line");
   static constexpr std::uint8_t kStale = 255;        // decode again before executing
   static constexpr std::uint8_t kBuffered = 254;     // the right order of the word being executed was overwritten by its left order
   static constexpr std::uint8_t kIllegal = 253;
   static constexpr std::uint8_t kBadAddress = 252;
   static constexpr std::uint8_t kRanOff = 251;       // control past word 1023
 
-  template <bool kInstrumented>
+  // The three instantiations of the order loop (order_loop.cpp): fenced
+  // (limits looked at only when the clock passes a fence), counted (a
+  // countdown per order, for the last orders before a limit), instrumented.
+  enum class Loop : std::uint8_t { Fenced, Counted, Instrumented };
+  template <Loop kLoop>
   Stop execute(const RunLimits& limits);
+  std::uint64_t executed() const;  // the executions in the ledger's cells, summed
   // Decoding a slot: inline, since every store into code is paid for by a
   // decode when the order next runs. Codes outside the order code and printer
   // characters take decode_elsewhere.
   Slot decode(std::uint32_t slot) const {
     constexpr auto kHaltClass = static_cast<std::uint8_t>(TimeClass::Halt);
-    if (slot >= kSlots) return {0, 0, kRanOff, kHaltClass};
-    const auto fetch = static_cast<std::uint32_t>(slot % 2 == 0 ? profile_.fetch : 0);
+    const auto number = static_cast<std::uint16_t>(slot);
+    if (slot >= kSlots) return {0, 0, kRanOff, kHaltClass, 0, number};
+    const Nanoseconds fetch = slot % 2 == 0 ? profile_.fetch : 0;
     const Order o = order_at(memory[slot / 2], slot % 2 == 1);
     const Decoding& d = decoding_[o.code];
-    if (d.check == kMemoryOperand && o.address >= kMemoryWords) return {fetch, o.address, kBadAddress, kHaltClass};
+    if (d.check == kMemoryOperand && o.address >= kMemoryWords) return {fetch, o.address, kBadAddress, kHaltClass, 0, number};
     if (d.check == kElsewhere) return decode_elsewhere(slot, o);
-    return {d.time + d.per_address * o.address + fetch, o.address, o.code, d.time_class};
+    return {d.time + d.per_address * o.address + fetch, o.address, o.code, d.time_class, readdress_below_[o.code], number};
   }
   Slot decode_elsewhere(std::uint32_t slot, Order o) const;
   // What decoding needs of each operation code under the profile (set_profile
   // fills it): order_time(op, address) = time + per_address * address.
   static constexpr std::uint8_t kPlain = 0, kMemoryOperand = 1, kElsewhere = 2;
-  // What an address-modify order may do to the decode of an order it changes:
-  // nothing but set the new address (its time does not depend on it), the
-  // same if the new address is in memory, or leave it to be decoded again.
-  static constexpr std::uint8_t kPatchNone = 0, kPatchAny = 1, kPatchGoodAddress = 2;
   struct Decoding {
     std::uint32_t time;
     std::uint32_t per_address;  // a shift's time per place
     std::uint8_t time_class;
     std::uint8_t check;
-    std::uint8_t patch;
   };
   std::array<Decoding, 256> decoding_{};
+  // What a new address in a decoded slot holding each operation needs: below
+  // this bound, nothing but the address (the order's time does not depend on
+  // it; an operand or a jump target must be in memory: 1,024; otherwise
+  // 4,096, any); at or past it, for a shift (time per place) a new time, for
+  // anything else a decode. Pseudo-operations: 0.
+  std::array<std::uint16_t, 256> readdress_below_{};
   // A word was written. Its orders are decoded again when next executed. The
   // right order of the word being executed is already in the control register
   // (IAS-family machines fetched both orders at once), so when the left order
@@ -183,35 +211,78 @@ class Machine {
   // changes, so a buffered order's operation code (which a stop names) is still
   // there to keep. Inline: every store runs it.
   void invalidate(std::uint32_t address, std::uint32_t executing) {
-    Slot& right = slots_[2 * address + 1];
-    slots_[2 * address].op = kStale;
+    Slot& right = cells_[2 * address + 1].slot;
+    make_stale(cells_[2 * address].slot);
     if (executing != 2 * address) {
-      right.op = kStale;
+      make_stale(right);
     } else if (right.op != kBuffered && right.op != kStale) {
       buffered_op_[2 * address + 1] = right.op;
       buffered_code_[2 * address + 1] = static_cast<std::uint8_t>(order_at(memory[address], true).code);
       right.op = kBuffered;
+      right.readdress_below = 0;
     }
     decoded_[address] = right.op == kBuffered;
   }
-  // Word w about to be stored over slot s's word: true if s then needs no
-  // decode, being stale already or holding w's operation with a time that does
-  // not depend on the address (its new address is set here, as a decode would
-  // set it); false: decode it again. Inline: every store into code runs it.
-  bool same_operation(std::uint32_t s, Word w) {
-    Slot& slot = slots_[s];
-    if (slot.op == kStale) return true;
-    const Order o = order_at(w, s % 2 == 1);
-    if (o.code != slot.op || !patchable(slot.op, o.address)) return false;
-    slot.address = o.address;
+  static void make_stale(Slot& slot) {
+    slot.op = kStale;
+    slot.readdress_below = 0;
+  }
+  // Word w about to be stored over word x, which may hold decoded code,
+  // while the order in cell `executing` runs: true if both slots take w's
+  // orders in place, holding the same operations as now (the word's
+  // operation fields do not change) and each given its new address as a
+  // decode would give it (readdress), or stale already; false: they must be
+  // decoded again (invalidate). Only for a word that has run as code and is
+  // not the one executing: a data word's slots (decoded at the load, never
+  // run) go stale at its first store, so later stores into it are one test.
+  // Out of line: inlined, it costs the order loop its registers (measured).
+  [[gnu::noinline]] bool stored_in_place(std::uint32_t x, Word w, const Cell* executing) {
+    constexpr std::uint64_t kOperations = (std::uint64_t{0xff} << (kOrderBits + kAddressBits)) | (std::uint64_t{0xff} << kAddressBits);
+    Cell* const left = &cells_[2 * std::size_t{x}];
+    Cell* const right = left + 1;
+    const std::uint64_t b = bits(w);
+    if (((bits(memory[x]) ^ b) & kOperations) != 0 || (left->executions | right->executions) == 0 ||
+        static_cast<std::size_t>(executing - left) < 2)
+      return false;
+    const auto left_address = static_cast<std::uint32_t>(b >> kOrderBits) & kAddressMask;
+    const auto right_address = static_cast<std::uint32_t>(b) & kAddressMask;
+    if (left_address < left->slot.readdress_below && right_address < right->slot.readdress_below) {  // the usual case
+      left->slot.address = static_cast<std::uint16_t>(left_address);
+      right->slot.address = static_cast<std::uint16_t>(right_address);
+      return true;
+    }
+    if (left->slot.op != kStale && !readdress(2 * x, left_address)) return false;
+    if (right->slot.op != kStale && !readdress(2 * x + 1, right_address)) return false;
+    decoded_[x] = left->slot.op != kStale || right->slot.op != kStale;
     return true;
   }
-  // Whether a slot holding `op` takes a new address without a decode (Decoding::patch).
-  bool patchable(std::uint8_t op, std::uint32_t address) const {
-    const std::uint8_t patch = decoding_[op].patch;
-    return patch == kPatchAny || (patch == kPatchGoodAddress && address < kMemoryWords);
+  // Slot s, decoded, takes a new address as a decode would set it: the
+  // address alone, or for a shift the address and its new time. False: it
+  // must be decoded again (the order's decode may change: a jump or operand
+  // out of memory, a stop).
+  bool readdress(std::uint32_t s, std::uint32_t address) {
+    // (Inline: the loop's address-modify orders and whole-order stores run it.)
+    Slot& slot = cells_[s].slot;
+    if (address < slot.readdress_below) {
+      slot.address = static_cast<std::uint16_t>(address);
+      return true;
+    }
+    const Decoding& d = decoding_[slot.op];
+    if (d.per_address == 0) return false;
+    retime(s, d.time + d.per_address * address + (s % 2 == 0 ? profile_.fetch : 0));
+    slot.address = static_cast<std::uint16_t>(address);
+    return true;
   }
-  void fold(std::uint32_t slot);  // move a slot's counts into the ledger before its cost changes
+  // Slot s's time becomes `cost`, its class staying: what its executions
+  // charged under the old time is kept as its extra time (the ledger's time
+  // of a slot is executions * cost + extra), so nothing is folded. Not for a
+  // jump, whose extra time is its fetches of right-hand targets.
+  void retime(std::uint32_t s, Nanoseconds cost) {
+    Cell& c = cells_[s];
+    extra_time_[s] += static_cast<Nanoseconds>(c.executions) * (c.slot.cost - cost);
+    c.slot.cost = cost;
+  }
+  void fold(std::uint32_t slot);  // move a slot's counts into the ledger before its class changes
   bool operand_access(std::uint32_t address, bool write, Stop& stop);
   // The stop, explained from the state it left (drum_transfer: an address stop of a drum order).
   Stop stop_detail(StopReason reason, std::uint32_t slot, bool drum_transfer) const;
@@ -219,16 +290,15 @@ class Machine {
   bool apply_read_around(std::uint32_t address, Stop& stop);
 
   Profile profile_;
-  std::array<Slot, kSlots + 1> slots_{};
+  std::array<Cell, kSlots + 1> cells_{};  // every slot, and the stop past the last
   // Whether a word may have a decoded slot: 0 means both are stale, so a store
   // into a data word is one test (set with every decode, cleared by invalidate).
   std::array<std::uint8_t, kMemoryWords> decoded_{};
   std::array<std::uint8_t, kSlots + 1> buffered_op_{};
   std::array<std::uint8_t, kSlots + 1> buffered_code_{};  // its operation code, for a stop's words
-  // The ledger: executions of each slot since its last decode, and the
-  // data-dependent time it has charged; `folded_` keeps what earlier decodes
-  // of the slots charged.
-  std::array<std::uint64_t, kSlots + 1> executions_{};
+  // The ledger: each cell's executions since its slot's last decode, and the
+  // data-dependent time each slot has charged; `folded_` keeps what earlier
+  // decodes of the slots charged.
   std::array<Nanoseconds, kSlots + 1> extra_time_{};
   // What a slot has charged, split for the breakdown. Folded entries keep the
   // split as it was under the decode and the profile that charged it.
@@ -248,12 +318,21 @@ class Machine {
   // its orders.
   Breakdown folded_;
   std::vector<BitError> pending_errors_;
-  // The order loop's dispatch: what runs each operation and each slot (a
-  // label's address in the loop, or a handler's number under switch
-  // dispatch). Filled as each run starts; kept up to date by the fast loop.
+  // The order loop's dispatch: what runs each operation (a label's address
+  // in the loop, or a handler's number under switch dispatch). Filled as each
+  // run starts, with the cells' handles, which the fast loops keep up to date.
   std::array<std::uintptr_t, 256> handle_of_op_{};
-  std::array<std::uintptr_t, kSlots + 1> handles_{};
   std::uint64_t budget_end_ = 0;  // the order count at which the loop's current budget runs out
+  // The fenced loop's fence (order_loop.cpp): the clock past which it looks
+  // at the limits (the least of the order limit's, the time limit's and the
+  // interrupt's); the orders done are orders_before and the cells'
+  // executions since its start (executed_before), with those a decode folded
+  // away (refolded).
+  struct Fence {
+    Nanoseconds clock, order_clock, time_clock;
+    std::uint64_t orders_before, executed_before, refolded;
+    Nanoseconds shortest;  // the least time an order that runs on takes
+  } fence_{};
   bool resume_past_breakpoint_ = false;
 };
 

@@ -87,9 +87,9 @@ Monitor::~Monitor() {
 void Monitor::attach() {
   Instruments& in = m_->instruments;
   in.record_jumps = true;
+  in.history = &history_;
   in.before_order = [this](std::uint32_t slot) {
     previous_slot_ = slot;
-    history_.record(*m_, slot);
     if (trace_.is_open() && slot / 2 >= trace_range_.first && slot / 2 <= trace_range_.last)
       trace_.write(trace_line(*m_, slot));
   };

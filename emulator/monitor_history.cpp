@@ -10,15 +10,16 @@ namespace maniac::monitor {
 void History::resize(std::size_t capacity) {
   std::vector<HistoryEntry> kept = last(capacity);
   ring_.assign(capacity, HistoryEntry{});
-  count_ = 0;
-  for (const auto& e : kept) ring_[count_++ % ring_.size()] = e;
+  clear();
+  for (const auto& e : kept) record(e.slot, e.order, e.a, e.r, e.clock);
 }
 
 std::vector<HistoryEntry> History::last(std::size_t n) const {
   std::vector<HistoryEntry> out;
   if (ring_.empty()) return out;
   n = std::min<std::size_t>(n, size());
-  for (std::uint64_t i = count_ - n; i < count_; ++i) out.push_back(ring_[i % ring_.size()]);
+  for (std::size_t i = (next_ + ring_.size() - n) % ring_.size(); out.size() < n; i = (i + 1) % ring_.size())
+    out.push_back(ring_[i]);
   return out;
 }
 

@@ -22,16 +22,21 @@ class History {
   explicit History(std::size_t capacity = 1000) { resize(capacity); }
   void resize(std::size_t capacity);  // 0 turns the history off; keeps the newest entries
   std::size_t capacity() const { return ring_.size(); }
-  std::size_t size() const { return count_ < ring_.size() ? count_ : ring_.size(); }
-  void clear() { count_ = 0; }
-  void record(const Machine& m, std::uint32_t slot) {
+  std::size_t size() const { return full_ ? ring_.size() : next_; }
+  void clear() {
+    next_ = 0;
+    full_ = false;
+  }
+  // The order loop records into the history it is given (Instruments::
+  // history) before every order, so it is inline, and it keeps the ring's
+  // next entry rather than a count to divide.
+  void record(std::uint32_t slot, std::uint32_t order, Word a, Word r, Nanoseconds clock) {
     if (ring_.empty()) return;
-    HistoryEntry& e = ring_[count_++ % ring_.size()];
-    e.slot = slot;
-    e.order = slot < kSlots ? order_bits(m.memory[slot / 2], slot % 2 == 1) : 0;
-    e.a = m.a;
-    e.r = m.r;
-    e.clock = m.clock;
+    ring_[next_] = {slot, order, a, r, clock};
+    if (++next_ == ring_.size()) {
+      next_ = 0;
+      full_ = true;
+    }
   }
   // The newest `n` entries, oldest first.
   std::vector<HistoryEntry> last(std::size_t n) const;
@@ -39,7 +44,8 @@ class History {
 
  private:
   std::vector<HistoryEntry> ring_;
-  std::uint64_t count_ = 0;
+  std::size_t next_ = 0;  // where the next entry goes
+  bool full_ = false;     // the ring has gone round: every entry holds an order
 };
 
 }  // namespace maniac::monitor

@@ -1,19 +1,33 @@
-// The order loop: one body of code for every order, compiled twice. The fast
-// instantiation checks nothing but one countdown per order; the instrumented
-// one (breakpoints, watchpoints, hooks, read-around) runs the same bodies
-// with a budget of one order, so it stops to look after every order.
+// The order loop: one body of code for every order, compiled three times.
+//
+// - Fenced (the fast loop): nothing but the order's work, its time, its
+//   execution count and the jump to the next; the limits are looked at only
+//   when the clock has passed a fence, tested at taken jumps and after orders
+//   of unbounded time. Between two such tests control only moves forward, so
+//   at most 2,048 orders run; every order that runs takes at least the
+//   profile's shortest order time, so the orders done are bounded by the
+//   time spent. The fence is set from both so that no limit can be reached
+//   before the clock passes it; there the orders done are counted exactly
+//   (the cells' executions) and the fence set again, until the limits are
+//   too near.
+// - Counted: a countdown per order, for those last orders before a limit
+//   (and for a profile with an order of no time, where no fence holds).
+// - Instrumented (breakpoints, watchpoints, hooks, read-around): the same
+//   bodies with a budget of one order, so it stops to look after every order.
 //
 // Dispatch: each slot's handler is looked up once, when the run starts or the
-// slot changes, and kept beside the pre-decoded slot; an order ends by jumping
-// straight to the next slot's handler (GCC's computed goto, &&label). Build
-// with -DMANIAC_SWITCH_DISPATCH=1 for the same bodies under a switch, the
+// slot changes, and kept in the slot's cell; the loop's control register is a
+// pointer to the cell, and an order ends by jumping straight to the next
+// cell's handler (GCC's computed goto, &&label). Build with
+// -DMANIAC_SWITCH_DISPATCH=1 for the same bodies under a switch, the
 // comparison recorded in docs/performance.md.
 //
-// The budget: an order limit and a time limit become one count of orders,
-// with a safe bound on what an ordinary order can charge (its time, a fetch,
-// the multiply's per-one-bit time). Orders that may charge more (drum, tape,
-// printer, a long shift) end by checking the limits exactly; so does every
-// order once the count runs out, which is how a limit stops on the exact order.
+// The counted budget: an order limit and a time limit become one count of
+// orders, with a safe bound on what an ordinary order can charge (its time, a
+// fetch, the multiply's per-one-bit time). Orders that may charge more (drum,
+// tape, printer, a long shift) end by checking the limits exactly; so does
+// every order once the count runs out, which is how a limit stops on the
+// exact order.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -22,6 +36,7 @@
 
 #include "emulator/charset.hpp"
 #include "emulator/machine.hpp"
+#include "emulator/monitor_history.hpp"
 #include "emulator/text_lines.hpp"
 
 #ifndef MANIAC_SWITCH_DISPATCH
@@ -52,20 +67,75 @@ Nanoseconds ordinary_order_bound(const Profile& p) {
   return std::max<Nanoseconds>(longest + p.fetch, 1);
 }
 
+// The least an order that may run on adds to the clock: the shortest order
+// time (a right-hand order pays no fetch; a halt stops, so it is not one).
+// Zero means no fence can bound the orders by the time.
+Nanoseconds shortest_order(const Profile& p) {
+  Nanoseconds least = std::numeric_limits<Nanoseconds>::max();
+  for (const auto& o : kOrders)
+    if (o.time_class != TimeClass::Halt) least = std::min(least, order_time(p, o.op, 0));
+  return least;
+}
+
+// Orders between two looks at the fence, at most: control only moves forward
+// between them (a taken jump looks), through the 2,048 slots.
+constexpr std::uint64_t kStraightRun = kSlots;
+constexpr Nanoseconds kNever = std::numeric_limits<Nanoseconds>::max();
+
+Nanoseconds saturated_sum(Nanoseconds t, std::uint64_t n, Nanoseconds each) {
+  Nanoseconds span = 0;
+  if (n > static_cast<std::uint64_t>(kNever) || __builtin_mul_overflow(static_cast<Nanoseconds>(n), each, &span) ||
+      __builtin_add_overflow(t, span, &span))
+    return kNever;
+  return span;
+}
+
+// The clock time below which the order limit cannot be reached before the
+// next look at the fence, with `done` orders done at clock t: each order
+// takes at least `shortest`, so below it fewer than the orders left less a
+// straight run are done. At or below t: too near.
+Nanoseconds order_fence(std::uint64_t done, std::uint64_t order_limit, Nanoseconds t, Nanoseconds shortest) {
+  if (order_limit == std::numeric_limits<std::uint64_t>::max()) return kNever;
+  if (order_limit - done <= kStraightRun + 1) return t;
+  return saturated_sum(t, order_limit - done - kStraightRun - 1, shortest);
+}
+
+// The same for the time limit: less what a straight run of ordinary orders can charge.
+Nanoseconds time_fence(Nanoseconds time_limit, Nanoseconds bound) {
+  if (time_limit == kNever) return kNever;
+  return time_limit - std::min<Nanoseconds>(time_limit, static_cast<Nanoseconds>(kStraightRun + 1) * bound);
+}
+
+// How far the fenced loop runs at most before it looks for an interrupt
+// (Ctrl-C): 2^22 of its longest ordinary orders, some milliseconds of host time.
+constexpr std::uint64_t kInterruptSpan = std::uint64_t{1} << 22;
+
 }  // namespace
+
+std::uint64_t Machine::executed() const {
+  std::uint64_t n = 0;
+  for (const Cell& c : cells_) n += c.executions;
+  return n;
+}
 
 Stop Machine::run(const RunLimits& limits) {
   resume_past_breakpoint_ = true;
-  if (needs_instrumented_loop()) return execute<true>(limits);
-  // The fast loop checks only its budgets, so it runs in chunks and an
-  // interrupt (Ctrl-C) is seen between them: a few milliseconds of host time.
-  constexpr std::uint64_t kChunk = std::uint64_t{1} << 22;
+  if (needs_instrumented_loop()) return execute<Loop::Instrumented>(limits);
   const std::uint64_t end_orders = limits.max_orders ? orders + limits.max_orders : 0;
   const Nanoseconds end_time = limits.max_time ? clock + limits.max_time : 0;
+  // The fenced loop runs until it stops or a limit comes too near for its
+  // fence; the counted loop runs the last orders to the limit.
+  if (shortest_order(profile_) > 0) {
+    Stop stop = execute<Loop::Fenced>(limits);
+    if (stop.reason != StopReason::None) return stop;
+  }
+  // The counted loop checks only its budget, so it runs in chunks and an
+  // interrupt is seen between them: a few milliseconds of host time.
+  constexpr std::uint64_t kChunk = std::uint64_t{1} << 22;
   for (;;) {
     std::uint64_t chunk = kChunk;
     if (end_orders) chunk = std::min(chunk, end_orders - orders);
-    const Stop stop = execute<false>({chunk, end_time ? end_time - clock : 0});
+    const Stop stop = execute<Loop::Counted>({chunk, end_time ? end_time - clock : 0});
     if (stop.reason != StopReason::OrderLimit || (end_orders && orders >= end_orders)) return stop;
     if (end_time && clock >= end_time) return {StopReason::TimeLimit, control, {}};
     if (interrupt) {
@@ -77,10 +147,12 @@ Stop Machine::run(const RunLimits& limits) {
 
 Stop Machine::step(std::uint64_t n) {
   resume_past_breakpoint_ = true;
-  return execute<true>({n, 0});
+  return execute<Loop::Instrumented>({n, 0});
 }
 
-// DISPATCH(handle): run the handler; NEXT(): the order is done, on to the next.
+// DISPATCH(handle): run the handler; NEXT(): the order is done, on to the
+// next cell; NEXT_TAKEN(): a jump was taken (the fenced loop looks at its
+// fence); NEXT_CHECKED(): after an order whose time has no fixed bound.
 #if MANIAC_SWITCH_DISPATCH
 #define ORDER(h) case h:
 #define DISPATCH(h) do { selected = static_cast<std::uint8_t>(h); goto dispatch; } while (0)
@@ -88,21 +160,26 @@ Stop Machine::step(std::uint64_t n) {
 #define ORDER(h) h##_at:
 #define DISPATCH(h) goto *reinterpret_cast<const void*>(h)
 #endif
-#define NEXT() do { if (--left == 0) goto settle; DISPATCH(handles_[pc]); } while (0)
-// After an order whose time has no fixed bound: look at the limits now.
-#define NEXT_CHECKED() do { --left; goto settle; } while (0)
+// (The empty asm makes the compiler take the new cell as it is, so the
+// dispatch is one jump through it, not a copy of the old pointer and a jump
+// through that at an offset: an instruction an order, measured.)
+#define NEXT() do { if constexpr (!kFenced) { if (--left == 0) goto settle; } asm("" : "+r"(cell)); DISPATCH(cell->handle); } while (0)
+#define NEXT_TAKEN() do { if constexpr (kFenced) { if (t >= fence_.clock) goto leave; } NEXT(); } while (0)
+#define NEXT_CHECKED() do { if constexpr (kFenced) { if (t >= fence_.clock) goto leave; DISPATCH(cell->handle); } else { --left; goto settle; } } while (0)
 
 // Labels as values and computed goto are GNU C++ (GCC and Clang).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpedantic"
 
-// Register discipline: A, R, the clock, control and the budget live in
-// locals (host registers) only while no call is made; an order that calls out
-// (a decode, a divide's 128-bit library call, the printer) first puts them
-// back in the members and takes them up again after, so the compiler need not
-// keep them in memory for the whole loop.
-template <bool kInstrumented>
+// Register discipline: A, R, the clock, the control register (a cell
+// pointer) and the budget live in locals (host registers) only while no call
+// is made; an order that calls out (a decode that folds, the printer) first
+// puts them back in the members and takes them up again after, so the
+// compiler need not keep them in memory for the whole loop.
+template <Machine::Loop kLoop>
 Stop Machine::execute(const RunLimits& limits) {
+  constexpr bool kInstrumented = kLoop == Loop::Instrumented;
+  constexpr bool kFenced = kLoop == Loop::Fenced;
 #if MANIAC_SWITCH_DISPATCH
   const auto handle = [](std::uint8_t h) { return std::uintptr_t{h}; };
   std::uint8_t selected = 0;
@@ -132,14 +209,18 @@ Stop Machine::execute(const RunLimits& limits) {
   handle_of_op_[kIllegal] = handle(hIllegal);
   handle_of_op_[kBadAddress] = handle(hBadAddress);
   handle_of_op_[kRanOff] = handle(hRanOff);
-  for (std::uint32_t s = 0; s <= kSlots; ++s) handles_[s] = handle_of_op_[slots_[s].op];
+  for (Cell& c : cells_) c.handle = handle_of_op_[c.slot.op];
 
-  Word A = a, R = r;
-  std::size_t pc = control;
-  Nanoseconds t = clock;
-  // `left` counts the budget down; orders done = budget_end_ - left.
+  register Word A asm("r14") = a;
+  Word R = r;
+  register Cell* cell asm("r12") = &cells_[control];  // the control register
+  register Nanoseconds t asm("r13") = clock;
+  // Counted and instrumented: `left` counts the budget down; orders done =
+  // budget_end_ - left. Fenced: see Fence (members, like the tables: the
+  // loop's registers are for the machine's).
   std::uint64_t left = 0;
   budget_end_ = orders;
+  if constexpr (kFenced) fence_ = {0, 0, 0, orders, executed(), 0, shortest_order(profile_)};
   StopReason reason = StopReason::None;
   std::uint32_t stop_slot = 0;
   Stop late;  // a watchpoint or read-around stop, taken once the order is done
@@ -152,64 +233,98 @@ Stop Machine::execute(const RunLimits& limits) {
   // (what is attached when the run starts holds for the run).
   const bool watching = kInstrumented && (instruments.on_access || instruments.watch_reads.any() ||
                                           instruments.watch_writes.any() || read_around.policy() != ReadAroundPolicy::Off);
+  const bool reading_around = kInstrumented && read_around.policy() != ReadAroundPolicy::Off;
+  const bool breaking = kInstrumented && instruments.breakpoints.any();
+  const bool hooked = kInstrumented && instruments.before_order;
+  const std::uint32_t hook_first = instruments.hook_first_word, hook_last = instruments.hook_last_word;
+  monitor::History* const history = kInstrumented ? instruments.history : nullptr;
 
   // The loop's steps, as macros: a lambda capturing these locals by reference
   // would keep them in memory.
-#define SYNC() (a = A, r = R, control = static_cast<std::uint32_t>(pc), clock = t, orders = budget_end_ - left)
+#define PC() std::uint32_t{cell->slot.number}  // the slot
+#define DONE() (kFenced ? fence_.orders_before + (executed() + fence_.refolded - fence_.executed_before) : budget_end_ - left)
+// (A and R stored one by one: stored as one 16-byte vector, as the compiler
+// would, a hook's 8-byte load of R from its upper half waits for the store
+// to reach the cache on this machine: measured, 2 ns an order.)
+#define SYNC() do { \
+    a = A; \
+    asm("" : "+m"(a)); \
+    r = R; \
+    control = PC(); \
+    clock = t; \
+    if constexpr (!kFenced) orders = budget_end_ - left; \
+  } while (0)
 #define SAVE() do { SYNC(); asm volatile("" ::: "memory"); } while (0)  // before a call
-#define RESTORE() do { asm volatile("" ::: "memory"); A = a; R = r; pc = control; t = clock; left = budget_end_ - orders; } while (0)
+#define RESTORE() do { asm volatile("" ::: "memory"); A = a; R = r; cell = &cells_[control]; t = clock; left = budget_end_ - orders; } while (0)
   // The instrumented loop keeps the members current for the hooks.
-#define ACCESS(address, write) do { if constexpr (kInstrumented) { if (watching) { SYNC(); if (operand_access((address), (write), late)) late.slot = static_cast<std::uint32_t>(pc); } } } while (0)
+#define ACCESS(address, write) do { if constexpr (kInstrumented) { if (watching) { SYNC(); if (operand_access((address), (write), late)) late.slot = PC(); } } } while (0)
 #define NOTE_OVERFLOW() (overflow = true, ++overflows, stop_on_overflow)
   // Charge the order's time before it runs: drum and device waits start after it.
-#define CHARGE() do { t += slots_[pc].cost; ++executions_[pc]; } while (0)
-#define CHARGE_EXTRA(extra) do { const Nanoseconds e_ = (extra); t += e_; extra_time_[pc] += e_; } while (0)
-#define JUMP(target) do { if constexpr (kInstrumented) { if (instruments.record_jumps) jump_sources[jump_count++ % jump_sources.size()] = static_cast<std::uint32_t>(pc); fetch_pending = true; } pc = (target); } while (0)
+#define CHARGE() do { t += cell->slot.cost; ++cell->executions; } while (0)
+#define CHARGE_EXTRA(extra) do { const Nanoseconds e_ = (extra); t += e_; extra_time_[PC()] += e_; } while (0)
+  // (The target cell from `this` each time, opaque to the compiler, which
+  // would otherwise keep the cells' address in a stack slot: measured.)
+#define JUMP(target) do { \
+    if constexpr (kInstrumented) { if (instruments.record_jumps) jump_sources[jump_count++ % jump_sources.size()] = PC(); fetch_pending = true; } \
+    Machine* self_ = this; \
+    asm("" : "+r"(self_)); \
+    cell = &self_->cells_[(target)]; \
+  } while (0)
   // A store into word x, made before the word changes: its orders are decoded again when next executed
   // (nothing to do for a word stored into before and not executed since: data).
 #define STORED(x) do { \
     const std::uint32_t w_ = (x); \
     if (decoded_[w_]) { \
-      invalidate(w_, static_cast<std::uint32_t>(pc)); \
-      if constexpr (!kInstrumented) { \
-        handles_[2 * w_] = handle_of_op_[kStale]; \
-        handles_[2 * w_ + 1] = handle_of_op_[slots_[2 * w_ + 1].op]; \
-      } \
+      invalidate(w_, PC()); \
+      cells_[2 * w_].handle = handle_of_op_[kStale]; \
+      cells_[2 * w_ + 1].handle = handle_of_op_[cells_[2 * w_ + 1].slot.op]; \
     } \
   } while (0)
   // An address-modify order put `address` in one address field of word x: the
-  // other order is as it was. The changed one, when its time does not depend
-  // on its address and the new address is good (Decoding::patch), is the same
-  // decode with the new address, made here; otherwise (a shift, a stop, a
-  // right order already fetched with its left one) it is decoded again when
-  // it next runs.
+  // other order is as it was. The changed one takes its new address (and a
+  // shift its new time) here, as a decode would (readdress); otherwise (a
+  // decode that may change: a jump or operand out of memory, a stop; a right
+  // order already fetched with its left one) it is decoded again when it next
+  // runs.
 #define ADDRESS_STORED(x, half, address) do { \
     const std::uint32_t word_ = (x); \
     const std::uint32_t address_ = (address); \
-    Slot& slot_ = slots_[2 * word_ + (half)]; \
-    if ((half) == 1 && pc == 2 * word_) { \
+    Cell* const changed_ = &cells_[2 * std::size_t{word_} + (half)]; \
+    if ((half) == 1 && PC() == 2 * word_) { \
       STORED(word_); \
-    } else if (patchable(slot_.op, address_)) { \
-      slot_.address = static_cast<std::uint16_t>(address_); \
-    } else if (slot_.op != kStale) { \
-      slot_.op = kStale; \
-      if constexpr (!kInstrumented) handles_[2 * word_ + (half)] = handle_of_op_[kStale]; \
+    } else if (address_ < changed_->slot.readdress_below) { \
+      changed_->slot.address = static_cast<std::uint16_t>(address_); \
+    } else if (!readdress(2 * word_ + (half), address_) && changed_->slot.op != kStale) { \
+      make_stale(changed_->slot); \
+      changed_->handle = handle_of_op_[kStale]; \
     } \
   } while (0)
   // A slot decoded again; what it charged under its old decode is kept apart
-  // first if its time or class changes.
+  // first if its class changes (or a jump's time), or kept as its extra time
+  // if only its time does (retime).
 #define REDECODE(s) do { \
     const std::uint32_t s_ = static_cast<std::uint32_t>(s); \
     const Slot fresh_ = decode(s_); \
-    if (fresh_.cost != slots_[s_].cost || fresh_.time_class != slots_[s_].time_class) { \
+    Cell& c_ = cells_[s_]; \
+    const bool same_class_ = fresh_.time_class == c_.slot.time_class; \
+    if (same_class_ && fresh_.cost != c_.slot.cost && fresh_.time_class != static_cast<std::uint8_t>(TimeClass::Transfer)) { \
+      retime(s_, fresh_.cost); \
+    } else if (!same_class_ || fresh_.cost != c_.slot.cost) { \
+      if constexpr (kFenced) fence_.refolded += c_.executions; \
       SAVE(); \
       fold(s_); \
       RESTORE(); \
     } \
-    slots_[s_] = fresh_; \
+    c_.slot = fresh_; \
     decoded_[s_ / 2] = 1; \
   } while (0)
-#define STOP_HERE(why) (reason = (why), stop_slot = static_cast<std::uint32_t>(pc))
+#define STOP_HERE(why) (reason = (why), stop_slot = PC())
+  // The fenced loop's next fence; too near a limit, it leaves for the counted loop (no stop).
+#define REFENCE() do { \
+    fence_.clock = std::min({fence_.order_clock, fence_.time_clock, saturated_sum(t, kInterruptSpan, bound)}); \
+    if (fence_.clock <= t) goto stopped; \
+    DISPATCH(cell->handle); \
+  } while (0)
   goto begin;
 
   // Every order ends at NEXT (its time is within the bound), NEXT_CHECKED, or
@@ -221,28 +336,28 @@ dispatch:
   ORDER(hHalt) {
     CHARGE();
     STOP_HERE(StopReason::Halt);
-    ++pc;
+    ++cell;
     --left;
     goto stopped;
   }
   ORDER(hLoad) {
     CHARGE();
-    const std::uint32_t x = slots_[pc].address;
+    const std::uint32_t x = cell->slot.address;
     ACCESS(x, false);
     A = memory[x];
-    ++pc;
+    ++cell;
     NEXT();
   }
   // The orders whose result may leave the word: A takes it, the overflow is noted.
 #define WRAPPED_TO_A(h, result) \
   ORDER(h) { \
     CHARGE(); \
-    const std::uint32_t x = slots_[pc].address; \
+    const std::uint32_t x = cell->slot.address; \
     ACCESS(x, false); \
     const Wrapped v = (result); \
     A = v.value; \
     if (v.overflow && NOTE_OVERFLOW()) goto overflowed; \
-    ++pc; \
+    ++cell; \
     NEXT(); \
   }
   WRAPPED_TO_A(hLoadNeg, arith::neg(memory[x]))
@@ -253,7 +368,7 @@ dispatch:
 #define SUM_TO_A(h, sum) \
   ORDER(h) { \
     CHARGE(); \
-    const std::uint32_t x = slots_[pc].address; \
+    const std::uint32_t x = cell->slot.address; \
     ACCESS(x, false); \
     const std::int64_t s_ = (sum); \
     if (!fits(s_)) [[unlikely]] { \
@@ -262,7 +377,7 @@ dispatch:
     } else { \
       A = s_; \
     } \
-    ++pc; \
+    ++cell; \
     NEXT(); \
   }
   SUM_TO_A(hAdd, A + memory[x])
@@ -272,52 +387,50 @@ dispatch:
 #undef SUM_TO_A
   ORDER(hLoadNegAbs) {
     CHARGE();
-    const std::uint32_t x = slots_[pc].address;
+    const std::uint32_t x = cell->slot.address;
     ACCESS(x, false);
     A = memory[x] < 0 ? memory[x] : -memory[x];  // -|x| always fits
-    ++pc;
+    ++cell;
     NEXT();
   }
   ORDER(hLoadR) {
     CHARGE();
-    const std::uint32_t x = slots_[pc].address;
+    const std::uint32_t x = cell->slot.address;
     ACCESS(x, false);
     R = memory[x];
-    ++pc;
+    ++cell;
     NEXT();
   }
   ORDER(hRToA) {
     CHARGE();
     A = R;
-    ++pc;
+    ++cell;
     NEXT();
   }
   ORDER(hMulByBits) {  // the same multiply, with its time per one bit of |R|
     CHARGE();
-    ACCESS(slots_[pc].address, false);
+    ACCESS(cell->slot.address, false);
     const std::uint64_t magnitude = static_cast<std::uint64_t>(R < 0 ? -R : R) & ((std::uint64_t{1} << kFractionBits) - 1);
     CHARGE_EXTRA(std::popcount(magnitude) * profile_.multiply_per_one_bit);
     goto multiply;
   }
   ORDER(hMul) {
     CHARGE();
-    ACCESS(slots_[pc].address, false);
+    ACCESS(cell->slot.address, false);
     goto multiply;
   }
 multiply: {
-    const arith::Product v = arith::mul(memory[slots_[pc].address], R);
+    const arith::Product v = arith::mul(memory[cell->slot.address], R);
     A = v.high;
     R = v.low;
     if (v.overflow && NOTE_OVERFLOW()) goto overflowed;
-    ++pc;
+    ++cell;
     NEXT();
   }
   ORDER(hDiv) {
     CHARGE();
-    ACCESS(slots_[pc].address, false);
-    SAVE();
-    const arith::Quotient v = arith::div(a, memory[slots_[control].address]);  // a library call for the 128-bit divide
-    RESTORE();
+    ACCESS(cell->slot.address, false);
+    const arith::Quotient v = arith::div(A, memory[cell->slot.address]);
     if (v.check) {
       STOP_HERE(StopReason::DivideCheck);
       --left;
@@ -325,56 +438,49 @@ multiply: {
     }
     R = v.quotient;
     A = v.remainder;
-    ++pc;
+    ++cell;
     NEXT();
   }
   ORDER(hJumpLeft) {
     CHARGE();
-    JUMP(2 * std::size_t{slots_[pc].address});
-    NEXT();
+    JUMP(2 * std::size_t{cell->slot.address});
+    NEXT_TAKEN();
   }
   ORDER(hJumpRight) {
     CHARGE();
     CHARGE_EXTRA(fetch);  // the target's word must be fetched
-    JUMP(2 * std::size_t{slots_[pc].address} + 1);
-    NEXT();
+    JUMP(2 * std::size_t{cell->slot.address} + 1);
+    NEXT_TAKEN();
   }
   ORDER(hJumpPlusLeft) {
     CHARGE();
-    if (A >= 0)
-      JUMP(2 * std::size_t{slots_[pc].address});
-    else
-      ++pc;
+    if (A >= 0) {
+      JUMP(2 * std::size_t{cell->slot.address});
+      NEXT_TAKEN();
+    }
+    ++cell;
     NEXT();
   }
   ORDER(hJumpPlusRight) {
     CHARGE();
     if (A >= 0) {
       CHARGE_EXTRA(fetch);
-      JUMP(2 * std::size_t{slots_[pc].address} + 1);
-    } else {
-      ++pc;
+      JUMP(2 * std::size_t{cell->slot.address} + 1);
+      NEXT_TAKEN();
     }
+    ++cell;
     NEXT();
   }
   ORDER(hStore) {
     CHARGE();
-    const std::uint32_t x = slots_[pc].address;
+    const std::uint32_t x = cell->slot.address;
     ACCESS(x, true);
     // The program rewrites whole orders with new addresses (no index
     // registers): where a decoded slot keeps its operation, the new address
-    // is all a decode would change. Only for a word that has run as code: a
-    // data word's slots (decoded at the load, never run) go stale at its
-    // first store, and later stores into it are one test.
-    if (decoded_[x]) {
-      if (pc / 2 != x && (executions_[2 * x] | executions_[2 * x + 1]) != 0 && same_operation(2 * x, A) &&
-          same_operation(2 * x + 1, A))
-        decoded_[x] = slots_[2 * x].op != kStale || slots_[2 * x + 1].op != kStale;
-      else
-        STORED(x);
-    }
+    // is all a decode would change (stored_in_place).
+    if (decoded_[x] && !stored_in_place(x, A, cell)) STORED(x);
     memory[x] = A;
-    ++pc;
+    ++cell;
     NEXT();
   }
   // Ap->S(x), Ap'->S(x): one address field of M(x) from the low 12 bits of A
@@ -383,36 +489,38 @@ multiply: {
 #define ADDRESS_STORE(h, half) \
   ORDER(h) { \
     CHARGE(); \
-    const std::uint32_t x = slots_[pc].address; \
+    const std::uint32_t x = cell->slot.address; \
     ACCESS(x, true); \
     constexpr unsigned shift_ = (half) == 1 ? 0 : kOrderBits; \
     const auto address = static_cast<std::uint32_t>(A) & kAddressMask; \
     memory[x] = (memory[x] & ~(Word{kAddressMask} << shift_)) | (Word{address} << shift_); \
     ADDRESS_STORED(x, half, address); \
-    ++pc; \
+    ++cell; \
     NEXT(); \
   }
   ADDRESS_STORE(hStoreAddrLeft, 0)
   ADDRESS_STORE(hStoreAddrRight, 1)
 #undef ADDRESS_STORE
+  // A shift longer than the bound checks the limits after itself; the fenced
+  // loop looks at its fence after every shift (cheaper than telling them apart).
+#define SHIFT_DONE(long_shift) do { if (kFenced || (long_shift)) NEXT_CHECKED(); NEXT(); } while (0)
   ORDER(hShiftLeft) {
     CHARGE();
-    const bool long_shift = slots_[pc].cost > bound;
-    const Wrapped v = arith::shift_left(A, slots_[pc].address);
+    const bool long_shift = !kFenced && cell->slot.cost > bound;
+    const Wrapped v = arith::shift_left(A, cell->slot.address);
     A = v.value;
     if (v.overflow && NOTE_OVERFLOW()) goto overflowed;
-    ++pc;
-    if (long_shift) NEXT_CHECKED();
-    NEXT();
+    ++cell;
+    SHIFT_DONE(long_shift);
   }
   ORDER(hShiftRight) {
     CHARGE();
-    const bool long_shift = slots_[pc].cost > bound;
-    A = arith::shift_right(A, slots_[pc].address);
-    ++pc;
-    if (long_shift) NEXT_CHECKED();
-    NEXT();
+    const bool long_shift = !kFenced && cell->slot.cost > bound;
+    A = arith::shift_right(A, cell->slot.address);
+    ++cell;
+    SHIFT_DONE(long_shift);
   }
+#undef SHIFT_DONE
   ORDER(hDrumRead) {
     drum_reading = true;
     goto drum_transfer;
@@ -423,7 +531,7 @@ multiply: {
   }
 drum_transfer: {
     CHARGE();
-    const std::uint32_t x = slots_[pc].address;
+    const std::uint32_t x = cell->slot.address;
     const std::uint64_t control_word = bits(A);
     const auto count = static_cast<std::uint32_t>((control_word >> kOrderBits) & kAddressMask);
     const auto drum_address = static_cast<std::uint32_t>(control_word & kOrderMask);
@@ -450,7 +558,7 @@ drum_transfer: {
         }
       }
     }
-    ++pc;
+    ++cell;
     NEXT_CHECKED();
   }
   ORDER(hTapeRead) {
@@ -459,46 +567,45 @@ drum_transfer: {
       goto stopped;  // not executed: load more tape and continue
     }
     CHARGE();
-    const std::uint32_t x = slots_[pc].address;
+    const std::uint32_t x = cell->slot.address;
     ACCESS(x, true);
     STORED(x);
     memory[x] = tape.words[tape.position++];
-    ++pc;
+    ++cell;
     NEXT_CHECKED();
   }
   ORDER(hPrintWord) {
     CHARGE();
-    ACCESS(slots_[pc].address, false);
+    ACCESS(cell->slot.address, false);
     SAVE();
-    printer.output += octal_word(memory[slots_[control].address]);
+    printer.output += octal_word(memory[cells_[control].slot.address]);
     RESTORE();
-    ++pc;
+    ++cell;
     NEXT_CHECKED();
   }
   ORDER(hPrintChar) {
     CHARGE();
     SAVE();
-    printer.output += charset::character(slots_[control].address);
+    printer.output += charset::character(cells_[control].slot.address);
     RESTORE();
-    ++pc;
+    ++cell;
     NEXT_CHECKED();
   }
   ORDER(hStale) {
+    const std::uint32_t pc = PC();
     REDECODE(pc);
     // Entering a left order fetches its pair: the right order that will
     // run after it is the one in memory now, even if a store made it stale
     // earlier (a later store by this left order must not replace it).
-    if (pc % 2 == 0 && (slots_[pc + 1].op == kStale || slots_[pc + 1].op == kBuffered)) REDECODE(pc + 1);
-    if constexpr (!kInstrumented) {
-      handles_[pc] = handle_of_op_[slots_[pc].op];
-      handles_[pc + 1] = handle_of_op_[slots_[pc + 1].op];
-    }
-    DISPATCH(handle_of_op_[slots_[pc].op]);
+    if (pc % 2 == 0 && (cells_[pc + 1].slot.op == kStale || cells_[pc + 1].slot.op == kBuffered)) REDECODE(pc + 1);
+    cells_[pc].handle = handle_of_op_[cells_[pc].slot.op];
+    cells_[pc + 1].handle = handle_of_op_[cells_[pc + 1].slot.op];
+    DISPATCH(handle_of_op_[cells_[pc].slot.op]);
   }
   ORDER(hBuffered) {  // the right order fetched before its left order rewrote the word
-    const std::uint8_t op = buffered_op_[pc];
-    slots_[pc].op = kStale;
-    if constexpr (!kInstrumented) handles_[pc] = handle_of_op_[kStale];
+    const std::uint8_t op = buffered_op_[PC()];
+    make_stale(cell->slot);
+    cell->handle = handle_of_op_[kStale];
     DISPATCH(handle_of_op_[op]);
   }
   ORDER(hBadAddress) {
@@ -524,15 +631,15 @@ drum_transfer: {
 
 overflowed:
   STOP_HERE(StopReason::Overflow);
-  ++pc;  // the order is done; continuing goes on after it
+  ++cell;  // the order is done; continuing goes on after it
   --left;
   goto stopped;
 
-settle:  // an order is done and its budget spent, or its time unbounded: the exact checks
+settle: __attribute__((unused));  // an order is done and its budget spent, or its time unbounded: the exact checks
   if constexpr (kInstrumented) {
     if (late.reason != StopReason::None) goto stopped;
   }
-  if (budget_end_ - left >= order_limit) {
+  if (DONE() >= order_limit) {
     STOP_HERE(StopReason::OrderLimit);
     goto stopped;
   }
@@ -540,7 +647,12 @@ settle:  // an order is done and its budget spent, or its time unbounded: the ex
     STOP_HERE(StopReason::TimeLimit);
     goto stopped;
   }
-begin: {
+begin:
+  if constexpr (kFenced) {
+    fence_.order_clock = order_fence(orders, order_limit, t, fence_.shortest);
+    fence_.time_clock = time_fence(time_limit, bound);
+    REFENCE();
+  } else {
     const std::uint64_t n = budget_end_ - left;
     left = 1;
     if constexpr (!kInstrumented) {
@@ -551,32 +663,64 @@ begin: {
     budget_end_ = n + left;
   }
   if constexpr (kInstrumented) {
+    const std::uint32_t pc = PC();
     if (interrupt) {
       interrupt = false;
       STOP_HERE(StopReason::Interrupted);
       goto stopped;
     }
-    if (!resume_past_breakpoint_ && instruments.breakpoints[pc]) {
+    if (breaking && !resume_past_breakpoint_ && instruments.breakpoints[pc]) {
       STOP_HERE(StopReason::Breakpoint);
       goto stopped;
     }
     resume_past_breakpoint_ = false;
-    SYNC();  // for the hook; what it may change in the registers is not taken back (the loop's own copies run on)
-    if (instruments.before_order) instruments.before_order(static_cast<std::uint32_t>(pc));
-    if (pc < kSlots && (pc % 2 == 0 || fetch_pending) && read_around.policy() != ReadAroundPolicy::Off) {
-      if (apply_read_around(static_cast<std::uint32_t>(pc / 2), late)) late.slot = static_cast<std::uint32_t>(pc);
+    if (history != nullptr) history->record(pc, pc < kSlots ? order_bits(memory[pc / 2], pc % 2 == 1) : 0, A, R, t);
+    // The members made current for the hook and read-around; what a hook may
+    // change in the registers is not taken back (the loop's own copies run on).
+    if (hooked && pc / 2 >= hook_first && pc / 2 <= hook_last) {
+      SYNC();
+      instruments.before_order(pc);
+    }
+    if (reading_around && pc < kSlots && (pc % 2 == 0 || fetch_pending)) {
+      SYNC();
+      if (apply_read_around(pc / 2, late)) late.slot = pc;
     }
     fetch_pending = false;
   }
-  DISPATCH(handle_of_op_[slots_[pc].op]);
+  DISPATCH(cell->handle);
+
+leave: __attribute__((unused));  // fenced: the clock passed the fence; the exact checks, and the next fence
+  if constexpr (kFenced) {
+    if (interrupt) {
+      interrupt = false;
+      STOP_HERE(StopReason::Interrupted);
+      goto stopped;
+    }
+    if (t >= time_limit) {
+      STOP_HERE(StopReason::TimeLimit);
+      goto stopped;
+    }
+    if (t >= fence_.order_clock) {  // only here are the orders counted
+      const std::uint64_t n = DONE();
+      if (n >= order_limit) {
+        STOP_HERE(StopReason::OrderLimit);
+        goto stopped;
+      }
+      fence_.order_clock = order_fence(n, order_limit, t, fence_.shortest);
+    }
+    REFENCE();
+  }
 
 stopped:
   SYNC();
+  if constexpr (kFenced) orders = DONE();
   if (reason == StopReason::None) return late;
   return stop_detail(reason, stop_slot, drum_stop);
 }
 
 #pragma GCC diagnostic pop
+#undef PC
+#undef DONE
 #undef SYNC
 #undef SAVE
 #undef RESTORE
@@ -589,22 +733,24 @@ stopped:
 #undef ADDRESS_STORED
 #undef REDECODE
 #undef STOP_HERE
+#undef REFENCE
 #undef ORDER
 #undef DISPATCH
 #undef NEXT
+#undef NEXT_TAKEN
 #undef NEXT_CHECKED
 
 // The operation code of the order that ran at a slot: a right order run from
 // the buffer (its slot left stale: its left order rewrote the word) is the old
 // word's, kept when it was buffered; any other is in memory.
 unsigned Machine::code_run(std::uint32_t slot) const {
-  return slots_[slot].op == kStale ? buffered_code_[slot] : order_at(memory[slot / 2], slot % 2 == 1).code;
+  return cells_[slot].slot.op == kStale ? buffered_code_[slot] : order_at(memory[slot / 2], slot % 2 == 1).code;
 }
 
 // Why the loop stopped, in words, from the machine as the stop left it.
 Stop Machine::stop_detail(StopReason reason, std::uint32_t slot, bool drum_transfer) const {
   Stop stop{reason, slot, {}};
-  const std::uint32_t x = slots_[slot].address;
+  const std::uint32_t x = cells_[slot].slot.address;
   switch (reason) {
     case StopReason::DivideCheck:
       stop.detail = memory[x] == 0 ? std::string("division by zero")
@@ -644,7 +790,8 @@ Stop Machine::stop_detail(StopReason reason, std::uint32_t slot, bool drum_trans
   return stop;
 }
 
-template Stop Machine::execute<true>(const RunLimits&);
-template Stop Machine::execute<false>(const RunLimits&);
+template Stop Machine::execute<Machine::Loop::Fenced>(const RunLimits&);
+template Stop Machine::execute<Machine::Loop::Counted>(const RunLimits&);
+template Stop Machine::execute<Machine::Loop::Instrumented>(const RunLimits&);
 
 }  // namespace maniac

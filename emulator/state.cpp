@@ -64,9 +64,9 @@ struct StateCodec {
                            ra.failed_this_round_[i] ? 1 : 0);
 
     for (std::uint32_t s = 0; s <= kSlots; ++s)
-      if (m.executions_[s] != 0 || m.extra_time_[s] != 0)
-        out += fmt::format("ledger {} {} {} {} {}\n", s, m.executions_[s], m.extra_time_[s], m.slots_[s].cost,
-                           m.slots_[s].time_class);
+      if (m.cells_[s].executions != 0 || m.extra_time_[s] != 0)
+        out += fmt::format("ledger {} {} {} {} {}\n", s, m.cells_[s].executions, m.extra_time_[s], m.cells_[s].slot.cost,
+                           m.cells_[s].slot.time_class);
     const Breakdown& f = m.folded_;
     for (std::size_t c = 0; c < f.class_orders.size(); ++c)
       if (f.class_orders[c] != 0 || f.class_time[c] != 0)
@@ -76,9 +76,9 @@ struct StateCodec {
       if (f.slot_orders[s] != 0 || f.slot_time[s] != 0)
         out += fmt::format("folded-slot {} {} {}\n", s, f.slot_orders[s], f.slot_time[s]);
     for (std::uint32_t s = 1; s < kSlots; s += 2)
-      if (m.slots_[s].op == Machine::kBuffered)
-        out += fmt::format("buffered {} {} {} {} {} {}\n", s, m.buffered_op_[s], m.slots_[s].address, m.slots_[s].cost,
-                           m.slots_[s].time_class, m.buffered_code_[s]);
+      if (m.cells_[s].slot.op == Machine::kBuffered)
+        out += fmt::format("buffered {} {} {} {} {} {}\n", s, m.buffered_op_[s], m.cells_[s].slot.address, m.cells_[s].slot.cost,
+                           m.cells_[s].slot.time_class, m.buffered_code_[s]);
     out += fmt::format("jumps {}", m.jump_count);
     for (auto j : m.jump_sources) out += fmt::format(" {}", j);
     out += "\n";
@@ -100,7 +100,7 @@ struct StateCodec {
       }
     }();
     Machine m(profile);
-    m.executions_.fill(0);
+    for (auto& c : m.cells_) c.executions = 0;
     constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
     const auto num = [&](const TextLine& l, size_t i, std::int64_t lo, std::int64_t hi, const char* what) {
       return file.decimal(l, l.fields[i], lo, hi, what);
@@ -178,7 +178,7 @@ struct StateCodec {
       } else if (key == "ledger") {
         need(6, "ledger SLOT EXECUTIONS EXTRA COST CLASS");
         ledger.push_back({static_cast<std::uint32_t>(num(l, 1, 0, kSlots, "slot")),
-                          static_cast<std::uint64_t>(num(l, 2, 0, kMax, "count")), num(l, 3, 0, kMax, "time"),
+                          static_cast<std::uint64_t>(num(l, 2, 0, kMax, "count")), num(l, 3, -kMax, kMax, "time"),
                           static_cast<std::uint32_t>(num(l, 4, 0, 0xffffffff, "cost")),
                           static_cast<std::uint8_t>(num(l, 5, 0, kTimeClassCount - 1, "time class"))});
       } else if (key == "folded-class") {
@@ -201,14 +201,14 @@ struct StateCodec {
         file.fail(l, l.fields[0], fmt::format("unknown entry \"{}\"", key), "a saved-state entry (docs/machine.md)");
       }
     }
-    for (std::uint32_t s = 0; s <= kSlots; ++s) m.slots_[s] = m.decode(s);
+    for (std::uint32_t s = 0; s <= kSlots; ++s) m.cells_[s].slot = m.decode(s);
     m.decoded_.fill(1);
     // Executions counted under a decode the memory no longer holds are folded,
     // just as the uninterrupted run folds them when it decodes the slot again.
     for (const Ledger& e : ledger) {
-      const auto& slot = m.slots_[e.slot];
+      const auto& slot = m.cells_[e.slot].slot;
       if (slot.cost == e.cost && slot.time_class == e.cls) {
-        m.executions_[e.slot] = e.executions;
+        m.cells_[e.slot].executions = e.executions;
         m.extra_time_[e.slot] = e.extra;
       } else {
         const Machine::Slot counted{e.cost, 0, 0, e.cls};
@@ -220,9 +220,10 @@ struct StateCodec {
         file.expect_fields(l, 7, "buffered SLOT OP ADDRESS COST CLASS CODE");
         const auto s = static_cast<std::uint32_t>(num(l, 1, 0, kSlots - 1, "slot"));
         m.buffered_op_[s] = static_cast<std::uint8_t>(num(l, 2, 0, 255, "operation"));
-        m.slots_[s] = {static_cast<std::uint32_t>(num(l, 4, 0, 0xffffffff, "cost")),
+        m.cells_[s].slot = {static_cast<std::uint32_t>(num(l, 4, 0, 0xffffffff, "cost")),
                        static_cast<std::uint16_t>(num(l, 3, 0, kAddressMask, "address")), Machine::kBuffered,
-                       static_cast<std::uint8_t>(num(l, 5, 0, kTimeClassCount - 1, "time class"))};
+                       static_cast<std::uint8_t>(num(l, 5, 0, kTimeClassCount - 1, "time class")), 0,
+                       static_cast<std::uint16_t>(s)};
         m.buffered_code_[s] = static_cast<std::uint8_t>(num(l, 6, 0, (1u << kOpBits) - 1, "operation code"));
       } else if (l.fields[0].text == "jumps") {
         file.expect_fields(l, 2 + m.jump_sources.size(), "jumps COUNT and 64 slots");

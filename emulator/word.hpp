@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 namespace maniac {
 
@@ -76,13 +77,28 @@ struct Quotient {
   Word remainder;  // to A
   bool check;
 };
+// The quotient fits the word only when |a| <= |m| (|a| = |m| gives -1 when
+// the signs differ, +1 otherwise), so that test is the divide check short of
+// the one case +1; past it the 79-bit dividend over m has a quotient under
+// 2^40, which the host's 128-by-64-bit divide takes in one instruction (a
+// 128-bit division in C++ is a library call).
 constexpr Quotient div(Word a, Word m) {
-  if (m == 0) return {0, a, true};
+  const Word magnitude_a = a < 0 ? -a : a, magnitude_m = m < 0 ? -m : m;
+  if (m == 0 || magnitude_a > magnitude_m) return {0, a, true};
   const Int128 n = static_cast<Int128>(a) << kFractionBits;
-  const Int128 q = n / m;  // C++ truncates toward zero
-  if (q < kWordMin || q > kWordMax) return {0, a, true};
-  const Int128 rem = n - q * m;
-  return {static_cast<Word>(q), static_cast<Word>(rem), false};
+  std::int64_t q = 0, rem = 0;
+#if defined(__x86_64__)
+  if (!std::is_constant_evaluated()) {
+    const auto low = static_cast<std::int64_t>(n), high = static_cast<std::int64_t>(n >> 64);
+    asm("idivq %4" : "=a"(q), "=d"(rem) : "a"(low), "d"(high), "rm"(m) : "cc");
+  } else
+#endif
+  {
+    q = static_cast<std::int64_t>(n / m);  // C++ truncates toward zero, as idiv does
+    rem = static_cast<std::int64_t>(n - Int128{q} * m);
+  }
+  if (q > kWordMax) return {0, a, true};
+  return {q, rem, false};
 }
 
 // Arithmetic shifts of A by n places. Left: multiply by 2^n, overflow when a

@@ -63,10 +63,10 @@ TimedRun run_instrumented(Machine& m, const NeighbourSetup& setup, std::string* 
   std::string& lines = trace ? *trace : local;
   m.instruments.record_jumps = true;
   m.instruments.breakpoints.set(setup.program.slot("cycle_end"));
-  m.instruments.before_order = [&](std::uint32_t slot) {
-    history.record(m, slot);
-    if (slot / 2 >= first && slot / 2 <= last) lines += trace_line(m, slot);
-  };
+  m.instruments.history = &history;
+  m.instruments.before_order = [&](std::uint32_t slot) { lines += trace_line(m, slot); };
+  m.instruments.hook_first_word = first;
+  m.instruments.hook_last_word = last;
   const double start = thread_seconds();
   TimedRun r;
   do {

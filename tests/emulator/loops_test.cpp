@@ -1,7 +1,10 @@
 // The fast loop and the instrumented loop agree exactly (state, clock,
 // breakdown); the breakdown adds up to the clock.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "emulator/monitor_history.hpp"
+#include "emulator/state.hpp"
 #include "tests/emulator/machine_fixture.hpp"
 
 namespace maniac::test {
@@ -185,6 +188,99 @@ TEST(Breakdown, SetProfileMidRunKeepsEachPartsSplit) {
   EXPECT_EQ(bd.total(), m->clock);
   EXPECT_EQ(bd.class_time[static_cast<int>(TimeClass::AddType)], 30 * a.add_type + 30 * b.add_type);
   EXPECT_EQ(bd.fetch_time, 30 * a.fetch + 30 * b.fetch);
+}
+
+// An address-modify order gives a shift a new count: the slot takes the new
+// time in place, and what it charged under the old one stays in its ledger
+// (extra time, negative when the new time is longer), exact in both loops
+// and through a saved state.
+TEST(Loops, AShiftGivenANewCountKeepsItsLedgerExact) {
+  const Profile& p = ias();  // a profile from the folder: a saved state names it
+  ASSERT_GT(p.shift_per_place, 0);
+  // 0: LOAD c1 | STAR 2      the shift's count: 1
+  // 2: LOAD x | SHR 0        run twice, with 1 and then 30 places
+  // 3: LOAD flag | JGE 5     first pass: on to 5; second: halt
+  // 5: LOAD c30 | STAR 2     6: LOAD mone | STOR flag     7: JMPL 2
+  const std::map<unsigned, Word> words{
+      {0, W(O(Op::Load, 0100), O(Op::StoreAddrRight, 2))}, {1, W(O(Op::JumpLeft, 2))},
+      {2, W(O(Op::Load, 0101), O(Op::ShiftRight, 0))},      {3, W(O(Op::Load, 0102), O(Op::JumpPlusLeft, 5))},
+      {4, W(O(Op::Halt))},                                   {5, W(O(Op::Load, 0103), O(Op::StoreAddrRight, 2))},
+      {6, W(O(Op::Load, 0104), O(Op::Store, 0102))},        {7, W(O(Op::JumpLeft, 2))},
+      {0100, 1}, {0101, Word{1} << 35}, {0102, 0}, {0103, 30}, {0104, -1}};
+  auto fast = load(words, 0, p);
+  auto slow = load(words, 0, p);
+  slow->instruments.before_order = [](std::uint32_t) {};
+  ASSERT_EQ(run_all(*fast).reason, StopReason::Halt);
+  ASSERT_EQ(run_all(*slow).reason, StopReason::Halt);
+  expect_same(*fast, *slow, "fast vs instrumented");
+  const Breakdown b = fast->breakdown();
+  EXPECT_EQ(b.slot_orders[Rt(2)], 2u);
+  EXPECT_EQ(b.slot_time[Rt(2)], 2 * p.shift + 31 * p.shift_per_place);
+  EXPECT_EQ(b.class_time[static_cast<int>(TimeClass::Shift)], 2 * p.shift + 31 * p.shift_per_place);
+  EXPECT_EQ(b.total(), fast->clock);
+  // Stopped between the two shifts, the ledger holds the first one's time
+  // under the new count as a negative extra; the state keeps it.
+  auto half = load(words, 0, p);
+  ASSERT_EQ(half->run({12, 0}).reason, StopReason::OrderLimit);
+  const std::string saved = format_state(*half);
+  EXPECT_NE(saved.find(fmt::format("ledger {} 1 {} ", Rt(2), -29 * p.shift_per_place)), std::string::npos) << saved;
+  Machine resumed = parse_state("half.state", saved);
+  EXPECT_TRUE(resumed == *half);
+  ASSERT_EQ(run_all(resumed).reason, StopReason::Halt);
+  expect_same(resumed, *fast, "resumed vs one run");
+}
+
+// The history the loop records itself holds the last orders with A, R and
+// the clock before each, as the hook sees them; the hook runs only in its words.
+TEST(Loops, TheLoopsHistoryAndAHookLimitedToSomeWords) {
+  const Program p = programs()[0];  // the sum loop
+  auto m = load(p.words, p.start);
+  monitor::History history(50);
+  std::vector<monitor::HistoryEntry> seen;
+  m->instruments.history = &history;
+  m->instruments.before_order = [&](std::uint32_t slot) {
+    seen.push_back({slot, order_bits(m->memory[slot / 2], slot % 2 == 1), m->a, m->r, m->clock});
+  };
+  ASSERT_EQ(m->run({777, 0}).reason, StopReason::OrderLimit);
+  ASSERT_EQ(seen.size(), 777u);
+  const std::vector<monitor::HistoryEntry> last = history.last(50);
+  ASSERT_EQ(last.size(), 50u);
+  for (std::size_t i = 0; i < last.size(); ++i) {
+    const monitor::HistoryEntry& want = seen[seen.size() - 50 + i];
+    EXPECT_EQ(last[i].slot, want.slot) << i;
+    EXPECT_EQ(last[i].order, want.order) << i;
+    EXPECT_EQ(last[i].a, want.a) << i;
+    EXPECT_EQ(last[i].clock, want.clock) << i;
+  }
+  auto limited = load(p.words, p.start);
+  std::uint64_t in_word_1 = 0, elsewhere = 0;
+  limited->instruments.hook_first_word = limited->instruments.hook_last_word = 1;
+  limited->instruments.before_order = [&](std::uint32_t slot) { ++(slot / 2 == 1 ? in_word_1 : elsewhere); };
+  ASSERT_EQ(limited->run({777, 0}).reason, StopReason::OrderLimit);
+  std::uint64_t want = 0;
+  for (const auto& e : seen) want += e.slot / 2 == 1;
+  EXPECT_EQ(in_word_1, want);
+  EXPECT_GT(in_word_1, 0u);
+  EXPECT_EQ(elsewhere, 0u);
+}
+
+// The fenced loop bounds the orders by the time, so a profile with an order
+// of no time runs counted; the limits stop on the same orders either way.
+TEST(Loops, AProfileWithAnOrderOfNoTimeStopsOnTheSameOrders) {
+  Profile p = distinct_profile();
+  p.transfer = 0;
+  for (const Program& prog : programs()) {
+    SCOPED_TRACE(prog.name);
+    for (const std::uint64_t limit : {std::uint64_t{1}, std::uint64_t{2049}, std::uint64_t{5000}, prog.orders}) {
+      auto fast = load(prog.words, prog.start, p);
+      auto slow = load(prog.words, prog.start, p);
+      slow->instruments.before_order = [](std::uint32_t) {};
+      const Stop a = fast->run({limit, 0});
+      const Stop b = slow->run({limit, 0});
+      EXPECT_EQ(a.reason, b.reason) << limit;
+      expect_same(*fast, *slow, "no-time profile");
+    }
+  }
 }
 
 }  // namespace
