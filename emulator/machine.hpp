@@ -61,9 +61,31 @@ struct RunLimits {
   Nanoseconds max_time = 0;          // machine clock; 0: no limit
 };
 
+// A flag for each slot and the stop past the last: what the debugger uses of
+// std::bitset, a byte a flag so the instrumented loop tests one in one
+// instruction (a hook may set them while the loop runs).
+class SlotFlags {
+ public:
+  bool test(std::uint32_t s) const { return flags_[s] != 0; }
+  bool operator[](std::uint32_t s) const { return flags_[s] != 0; }
+  void set(std::uint32_t s, bool on = true) {
+    set_ += static_cast<int>(on) - static_cast<int>(flags_[s]);
+    flags_[s] = on;
+  }
+  void reset() {
+    flags_.fill(0);
+    set_ = 0;
+  }
+  bool any() const { return set_ != 0; }
+
+ private:
+  std::array<std::uint8_t, kSlots + 1> flags_{};
+  int set_ = 0;  // how many are set
+};
+
 // What a debugger attaches. Any of it switches the run to the instrumented loop.
 struct Instruments {
-  std::bitset<kSlots + 1> breakpoints;
+  SlotFlags breakpoints;
   std::bitset<kMemoryWords> watch_reads, watch_writes;
   // Called before each order in words hook_first_word..hook_last_word
   // (kMemoryWords: control past the last word), with the slot about to execute.
@@ -320,7 +342,7 @@ class Machine {
   std::vector<BitError> pending_errors_;
   // The order loop's dispatch: what runs each operation (a label's address
   // in the loop, or a handler's number under switch dispatch). Filled as each
-  // run starts, with the cells' handles, which the fast loops keep up to date.
+  // run starts, with the cells' handles, which the loops keep up to date.
   std::array<std::uintptr_t, 256> handle_of_op_{};
   std::uint64_t budget_end_ = 0;  // the order count at which the loop's current budget runs out
   // The fenced loop's fence (order_loop.cpp): the clock past which it looks

@@ -211,10 +211,19 @@ Stop Machine::execute(const RunLimits& limits) {
   handle_of_op_[kRanOff] = handle(hRanOff);
   for (Cell& c : cells_) c.handle = handle_of_op_[c.slot.op];
 
-  register Word A asm("r14") = a;
+  // A, the clock and the control register in named host registers: left to
+  // itself, GCC keeps A and the clock in stack slots in this large function
+  // (measured: docs/performance.md). Callee-saved, so calls keep them.
+#if defined(__x86_64__)
+#define HOST_REGISTER(declaration, name) register declaration asm(name)
+#else
+#define HOST_REGISTER(declaration, name) declaration
+#endif
+  HOST_REGISTER(Word A, "r14") = a;
   Word R = r;
-  register Cell* cell asm("r12") = &cells_[control];  // the control register
-  register Nanoseconds t asm("r13") = clock;
+  HOST_REGISTER(Cell* cell, "r12") = &cells_[control];  // the control register
+  HOST_REGISTER(Nanoseconds t, "r13") = clock;
+#undef HOST_REGISTER
   // Counted and instrumented: `left` counts the budget down; orders done =
   // budget_end_ - left. Fenced: see Fence (members, like the tables: the
   // loop's registers are for the machine's).
@@ -234,21 +243,18 @@ Stop Machine::execute(const RunLimits& limits) {
   const bool watching = kInstrumented && (instruments.on_access || instruments.watch_reads.any() ||
                                           instruments.watch_writes.any() || read_around.policy() != ReadAroundPolicy::Off);
   const bool reading_around = kInstrumented && read_around.policy() != ReadAroundPolicy::Off;
-  const bool breaking = kInstrumented && instruments.breakpoints.any();
-  const bool hooked = kInstrumented && instruments.before_order;
-  const std::uint32_t hook_first = instruments.hook_first_word, hook_last = instruments.hook_last_word;
+  const bool hooked = kInstrumented && instruments.before_order && instruments.hook_last_word >= instruments.hook_first_word;
+  // The hook's words as one unsigned test: pc / 2 - first <= last - first (no hook when last < first).
+  const std::uint32_t hook_first = instruments.hook_first_word;
+  const std::uint32_t hook_span = instruments.hook_last_word - hook_first;
   monitor::History* const history = kInstrumented ? instruments.history : nullptr;
 
   // The loop's steps, as macros: a lambda capturing these locals by reference
   // would keep them in memory.
 #define PC() std::uint32_t{cell->slot.number}  // the slot
 #define DONE() (kFenced ? fence_.orders_before + (executed() + fence_.refolded - fence_.executed_before) : budget_end_ - left)
-// (A and R stored one by one: stored as one 16-byte vector, as the compiler
-// would, a hook's 8-byte load of R from its upper half waits for the store
-// to reach the cache on this machine: measured, 2 ns an order.)
 #define SYNC() do { \
     a = A; \
-    asm("" : "+m"(a)); \
     r = R; \
     control = PC(); \
     clock = t; \
@@ -669,15 +675,15 @@ begin:
       STOP_HERE(StopReason::Interrupted);
       goto stopped;
     }
-    if (breaking && !resume_past_breakpoint_ && instruments.breakpoints[pc]) {
+    if (!resume_past_breakpoint_ && instruments.breakpoints.test(pc)) {
       STOP_HERE(StopReason::Breakpoint);
       goto stopped;
     }
     resume_past_breakpoint_ = false;
-    if (history != nullptr) history->record(pc, pc < kSlots ? order_bits(memory[pc / 2], pc % 2 == 1) : 0, A, R, t);
+    if (history != nullptr) history->record(pc, memory[pc / 2 % kMemoryWords], A, R, t);  // (past the last word: 0's, unread)
     // The members made current for the hook and read-around; what a hook may
     // change in the registers is not taken back (the loop's own copies run on).
-    if (hooked && pc / 2 >= hook_first && pc / 2 <= hook_last) {
+    if (hooked && pc / 2 - hook_first <= hook_span) {
       SYNC();
       instruments.before_order(pc);
     }

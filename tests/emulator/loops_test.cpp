@@ -239,7 +239,7 @@ TEST(Loops, TheLoopsHistoryAndAHookLimitedToSomeWords) {
   std::vector<monitor::HistoryEntry> seen;
   m->instruments.history = &history;
   m->instruments.before_order = [&](std::uint32_t slot) {
-    seen.push_back({slot, order_bits(m->memory[slot / 2], slot % 2 == 1), m->a, m->r, m->clock});
+    seen.push_back({slot, m->memory[slot / 2], m->a, m->r, m->clock});
   };
   ASSERT_EQ(m->run({777, 0}).reason, StopReason::OrderLimit);
   ASSERT_EQ(seen.size(), 777u);
@@ -248,7 +248,7 @@ TEST(Loops, TheLoopsHistoryAndAHookLimitedToSomeWords) {
   for (std::size_t i = 0; i < last.size(); ++i) {
     const monitor::HistoryEntry& want = seen[seen.size() - 50 + i];
     EXPECT_EQ(last[i].slot, want.slot) << i;
-    EXPECT_EQ(last[i].order, want.order) << i;
+    EXPECT_EQ(last[i].order(), want.order()) << i;
     EXPECT_EQ(last[i].a, want.a) << i;
     EXPECT_EQ(last[i].clock, want.clock) << i;
   }

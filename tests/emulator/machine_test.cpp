@@ -47,5 +47,23 @@ TEST(Machine, InjectedBitErrorsReachTheAccessHook) {
   EXPECT_GE(writes, m->read_around.injected());
 }
 
+// The breakpoints' flags count what is set, so any() answers without a scan.
+TEST(SlotFlags, AnyFollowsSetAndClear) {
+  SlotFlags f;
+  EXPECT_FALSE(f.any());
+  f.set(7);
+  f.set(7);  // twice: still one
+  f.set(kSlots);
+  EXPECT_TRUE(f.test(7) && f[kSlots] && !f.test(6));
+  f.set(7, false);
+  EXPECT_TRUE(f.any());
+  f.set(kSlots, false);
+  f.set(3, false);  // never set
+  EXPECT_FALSE(f.any());
+  f.set(3);
+  f.reset();
+  EXPECT_FALSE(f.any() || f.test(3));
+}
+
 }  // namespace
 }  // namespace maniac::test
