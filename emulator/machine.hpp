@@ -87,8 +87,9 @@ class SlotFlags {
 struct Instruments {
   SlotFlags breakpoints;
   std::bitset<kMemoryWords> watch_reads, watch_writes;
-  // Called before each order in words hook_first_word..hook_last_word
-  // (kMemoryWords: control past the last word), with the slot about to execute.
+  // Called before each order in words hook_first_word..hook_last_word (first
+  // <= last; kMemoryWords: control past the last word), with the slot about
+  // to execute.
   std::function<void(std::uint32_t slot)> before_order;
   std::uint32_t hook_first_word = 0, hook_last_word = kMemoryWords;
   // The last orders run, with A, R and the clock before each: recorded by the

@@ -21,10 +21,8 @@ struct HistoryEntry {
 class History {
  public:
   explicit History(std::size_t capacity = 1000) { resize(capacity); }
-  History(const History&) = delete;  // it points into its own ring
+  History(const History&) = delete;  // it points into its own ring (the loop holds it by pointer)
   History& operator=(const History&) = delete;
-  History(History&&) = default;  // the ring's storage moves with it
-  History& operator=(History&&) = default;
   void resize(std::size_t capacity);  // 0 turns the history off; keeps the newest entries
   std::size_t capacity() const { return ring_.size(); }
   std::size_t size() const { return full_ ? ring_.size() : static_cast<std::size_t>(next_ - ring_.data()); }

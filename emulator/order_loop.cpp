@@ -3,7 +3,7 @@
 // - Fenced (the fast loop): nothing but the order's work, its time, its
 //   execution count and the jump to the next; the limits are looked at only
 //   when the clock has passed a fence, tested at taken jumps and after orders
-//   of unbounded time. Between two such tests control only moves forward, so
+//   of unbounded time (and every shift). Between two such tests control only moves forward, so
 //   at most 2,048 orders run; every order that runs takes at least the
 //   profile's shortest order time, so the orders done are bounded by the
 //   time spent. The fence is set from both so that no limit can be reached
@@ -12,8 +12,9 @@
 //   too near.
 // - Counted: a countdown per order, for those last orders before a limit
 //   (and for a profile with an order of no time, where no fence holds).
-// - Instrumented (breakpoints, watchpoints, hooks, read-around): the same
-//   bodies with a budget of one order, so it stops to look after every order.
+// - Instrumented (breakpoints, watchpoints, hooks, the history, read-around):
+//   the same bodies with a budget of one order, so it stops to look after
+//   every order.
 //
 // Dispatch: each slot's handler is looked up once, when the run starts or the
 // slot changes, and kept in the slot's cell; the loop's control register is a
@@ -243,8 +244,7 @@ Stop Machine::execute(const RunLimits& limits) {
   const bool watching = kInstrumented && (instruments.on_access || instruments.watch_reads.any() ||
                                           instruments.watch_writes.any() || read_around.policy() != ReadAroundPolicy::Off);
   const bool reading_around = kInstrumented && read_around.policy() != ReadAroundPolicy::Off;
-  const bool hooked = kInstrumented && instruments.before_order && instruments.hook_last_word >= instruments.hook_first_word;
-  // The hook's words as one unsigned test: pc / 2 - first <= last - first (no hook when last < first).
+  // The hook's words as one unsigned test: pc / 2 - first <= last - first.
   const std::uint32_t hook_first = instruments.hook_first_word;
   const std::uint32_t hook_span = instruments.hook_last_word - hook_first;
   monitor::History* const history = kInstrumented ? instruments.history : nullptr;
@@ -683,7 +683,7 @@ begin:
     if (history != nullptr) history->record(pc, memory[pc / 2 % kMemoryWords], A, R, t);  // (past the last word: 0's, unread)
     // The members made current for the hook and read-around; what a hook may
     // change in the registers is not taken back (the loop's own copies run on).
-    if (hooked && pc / 2 - hook_first <= hook_span) {
+    if (pc / 2 - hook_first <= hook_span && instruments.before_order) {
       SYNC();
       instruments.before_order(pc);
     }
