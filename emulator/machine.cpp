@@ -96,7 +96,8 @@ Machine::Machine(Profile profile) {
 }
 
 void Machine::set_profile(Profile p) {
-  // A slot's time is held in 32 bits; refuse a profile that could overflow it.
+  // A slot's time must fit 32 bits (the decoding tables and a saved state
+  // hold it so); refuse a profile that could overflow it.
   Nanoseconds longest = 0;
   for (const auto& o : kOrders) longest = std::max(longest, order_time(p, o.op, kAddressMask));
   if (longest + p.fetch > std::numeric_limits<std::uint32_t>::max())

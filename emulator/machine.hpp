@@ -177,7 +177,7 @@ class Machine {
   // loop's control register is a pointer to it and an ordinary order touches
   // one cache line (handle first: the dispatch is `jmp *(cell)`).
   struct alignas(32) Cell {
-    std::uintptr_t handle;     // what runs the slot in the fast loops (a label's address, or a handler's number)
+    std::uintptr_t handle;     // what runs the slot (a label's address, or a handler's number)
     Slot slot;
     std::uint64_t executions;  // since the slot's last decode: the ledger
   };
