@@ -67,7 +67,6 @@ struct RunLimits {
 class SlotFlags {
  public:
   bool test(std::uint32_t s) const { return flags_[s] != 0; }
-  bool operator[](std::uint32_t s) const { return flags_[s] != 0; }
   void set(std::uint32_t s, bool on = true) {
     set_ += static_cast<int>(on) - static_cast<int>(flags_[s]);
     flags_[s] = on;
@@ -290,6 +289,11 @@ class Machine {
       slot.address = static_cast<std::uint16_t>(address);
       return true;
     }
+    return readdress_timed(s, address);
+  }
+  // Past the slot's bound: a shift takes its new count and time; anything else must be decoded again.
+  bool readdress_timed(std::uint32_t s, std::uint32_t address) {
+    Slot& slot = cells_[s].slot;
     const Decoding& d = decoding_[slot.op];
     if (d.per_address == 0) return false;
     retime(s, d.time + d.per_address * address + (s % 2 == 0 ? profile_.fetch : 0));

@@ -298,9 +298,9 @@ Stop Machine::execute(const RunLimits& limits) {
     Cell* const changed_ = &cells_[2 * std::size_t{word_} + (half)]; \
     if ((half) == 1 && PC() == 2 * word_) { \
       STORED(word_); \
-    } else if (address_ < changed_->slot.readdress_below) { \
+    } else if (address_ < changed_->slot.readdress_below) { /* the usual case, inline: readdress's first test */ \
       changed_->slot.address = static_cast<std::uint16_t>(address_); \
-    } else if (!readdress(2 * word_ + (half), address_) && changed_->slot.op != kStale) { \
+    } else if (!readdress_timed(2 * word_ + (half), address_) && changed_->slot.op != kStale) { \
       make_stale(changed_->slot); \
       changed_->handle = handle_of_op_[kStale]; \
     } \

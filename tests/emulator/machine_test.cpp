@@ -54,7 +54,7 @@ TEST(SlotFlags, AnyFollowsSetAndClear) {
   f.set(7);
   f.set(7);  // twice: still one
   f.set(kSlots);
-  EXPECT_TRUE(f.test(7) && f[kSlots] && !f.test(6));
+  EXPECT_TRUE(f.test(7) && f.test(kSlots) && !f.test(6));
   f.set(7, false);
   EXPECT_TRUE(f.any());
   f.set(kSlots, false);
