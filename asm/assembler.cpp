@@ -5,7 +5,7 @@
 #include "asm/names.hpp"
 #include "asm/reader.hpp"
 #include "emulator/devices.hpp"
-#include "emulator/text_lines.hpp"
+#include "emulator/files/text_lines.hpp"
 
 namespace maniac::assembly {
 

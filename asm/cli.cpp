@@ -7,11 +7,11 @@
 #include "asm/assembler.hpp"
 #include "asm/disassembler.hpp"
 #include "asm/listing.hpp"
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/cli.hpp"
 #include "emulator/image.hpp"
-#include "emulator/input_error.hpp"
-#include "emulator/outputs.hpp"
+#include "emulator/files/input_error.hpp"
+#include "emulator/files/outputs.hpp"
 
 namespace maniac {
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "asm/source.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 
 namespace maniac::assembly {
 

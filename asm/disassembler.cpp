@@ -8,7 +8,7 @@
 #include "emulator/charset.hpp"
 #include "asm/lexer.hpp"
 #include "asm/program.hpp"
-#include "emulator/text_lines.hpp"
+#include "emulator/files/text_lines.hpp"
 
 namespace maniac::assembly {
 

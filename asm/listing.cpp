@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "emulator/text_lines.hpp"
+#include "emulator/files/text_lines.hpp"
 
 namespace maniac::assembly {
 

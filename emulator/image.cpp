@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/input_limits.hpp"
-#include "emulator/text_lines.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/input_limits.hpp"
+#include "emulator/files/text_lines.hpp"
 
 namespace maniac {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "emulator/charset.hpp"
-#include "emulator/text_lines.hpp"
+#include "emulator/files/text_lines.hpp"
 
 namespace maniac {
 

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "emulator/text_lines.hpp"
+#include "emulator/files/text_lines.hpp"
 #include "emulator/trace.hpp"
 
 namespace maniac::monitor {

@@ -38,7 +38,7 @@
 #include "emulator/charset.hpp"
 #include "emulator/machine.hpp"
 #include "emulator/monitor_history.hpp"
-#include "emulator/text_lines.hpp"
+#include "emulator/files/text_lines.hpp"
 
 #ifndef MANIAC_SWITCH_DISPATCH
 #define MANIAC_SWITCH_DISPATCH 0

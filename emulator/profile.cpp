@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <toml++/toml.h>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/input_limits.hpp"
-#include "emulator/home.hpp"
-#include "emulator/input_error.hpp"
-#include "emulator/toml_file.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/input_limits.hpp"
+#include "emulator/files/home.hpp"
+#include "emulator/files/input_error.hpp"
+#include "emulator/files/toml_file.hpp"
 
 namespace maniac {
 

@@ -5,11 +5,11 @@
 #include <cstdlib>
 #include <limits>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/charset.hpp"
-#include "emulator/input_limits.hpp"
-#include "emulator/sealed_file.hpp"
-#include "emulator/text_lines.hpp"
+#include "emulator/files/input_limits.hpp"
+#include "emulator/files/sealed_file.hpp"
+#include "emulator/files/text_lines.hpp"
 
 namespace maniac {
 

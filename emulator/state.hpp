@@ -2,7 +2,7 @@
 // never stopped — memory, registers, control, clock, counters, drum, tape and
 // its position, printer output, read-around counters and their random state,
 // and the time ledger. The format ("maniac-state 3", sealed with a checksum:
-// emulator/sealed_file.hpp) is in docs/machine.md.
+// emulator/files/sealed_file.hpp) is in docs/machine.md.
 #pragma once
 
 #include <string>

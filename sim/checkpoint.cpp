@@ -8,10 +8,10 @@
 #include <limits>
 #include <map>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/input_limits.hpp"
-#include "emulator/input_error.hpp"
-#include "emulator/sealed_file.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/input_limits.hpp"
+#include "emulator/files/input_error.hpp"
+#include "emulator/files/sealed_file.hpp"
 #include "emulator/word.hpp"
 #include "sim/geometry.hpp"
 

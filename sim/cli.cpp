@@ -7,11 +7,11 @@
 #include <string>
 #include <system_error>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/cli.hpp"
-#include "emulator/input_error.hpp"
-#include "emulator/input_limits.hpp"
-#include "emulator/outputs.hpp"
+#include "emulator/files/input_error.hpp"
+#include "emulator/files/input_limits.hpp"
+#include "emulator/files/outputs.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/compare.hpp"
 #include "sim/scene.hpp"

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "emulator/cli.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/fixed40.hpp"
 #include "sim/plan.hpp"
 

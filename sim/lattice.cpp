@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/state.hpp"
 
 namespace maniac::sim {

@@ -9,11 +9,11 @@
 #include <toml++/toml.h>
 #include <utility>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/input_limits.hpp"
-#include "emulator/toml_file.hpp"
-#include "emulator/home.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/input_limits.hpp"
+#include "emulator/files/toml_file.hpp"
+#include "emulator/files/home.hpp"
+#include "emulator/files/input_error.hpp"
 
 namespace maniac::sim {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 
 namespace maniac::sim {
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 
 namespace maniac::sim {
 

@@ -7,10 +7,10 @@
 #include <memory>
 #include <optional>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/cli.hpp"
 #include "emulator/machine.hpp"
-#include "emulator/outputs.hpp"
+#include "emulator/files/outputs.hpp"
 #include "emulator/run_report.hpp"
 #include "emulator/console/monitor_parse.hpp"
 #include "emulator/state.hpp"

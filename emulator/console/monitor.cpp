@@ -8,15 +8,15 @@
 #include <ostream>
 #include <thread>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/input_limits.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/input_limits.hpp"
 #include "emulator/devices.hpp"
 #include "emulator/drum.hpp"
 #include "emulator/image.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "emulator/run_report.hpp"
 #include "emulator/state.hpp"
-#include "emulator/text_lines.hpp"
+#include "emulator/files/text_lines.hpp"
 #include "emulator/trace.hpp"
 
 namespace maniac::monitor {

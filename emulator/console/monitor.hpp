@@ -24,7 +24,7 @@
 #include <string_view>
 #include <vector>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/machine.hpp"
 #include "emulator/monitor_history.hpp"
 #include "emulator/console/monitor_parse.hpp"

@@ -6,10 +6,10 @@
 #include <memory>
 #include <sstream>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/cli.hpp"
 #include "emulator/console/monitor.hpp"
-#include "emulator/input_limits.hpp"
+#include "emulator/files/input_limits.hpp"
 
 namespace maniac {
 

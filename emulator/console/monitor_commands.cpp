@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <ostream>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/charset.hpp"
 #include "emulator/console/monitor.hpp"
 #include "emulator/state.hpp"
-#include "emulator/text_lines.hpp"
+#include "emulator/files/text_lines.hpp"
 #include "emulator/trace.hpp"
 
 namespace maniac::monitor {

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/cli.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/accuracy/job.hpp"
 #include "sim/accuracy/jobs.hpp"
 #include "sim/accuracy/report.hpp"

@@ -14,7 +14,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 
 extern char** environ;
 

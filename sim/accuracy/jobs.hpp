@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 
 namespace maniac::jobs {
 

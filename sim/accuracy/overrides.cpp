@@ -5,9 +5,9 @@
 #include <sstream>
 #include <toml++/toml.h>
 
-#include "emulator/input_limits.hpp"
-#include "emulator/atomic_file.hpp"
-#include "emulator/toml_file.hpp"
+#include "emulator/files/input_limits.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/toml_file.hpp"
 
 namespace maniac::accuracy {
 

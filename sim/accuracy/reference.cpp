@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 
 namespace maniac::accuracy {
 

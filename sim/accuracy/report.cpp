@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <numeric>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "sim/accuracy/scatter.hpp"
 #include "sim/accuracy/sweep.hpp"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 
 namespace maniac::accuracy {
 

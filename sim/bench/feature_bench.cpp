@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 #include "sim/fixed40.hpp"
 #include "sim/jacobian.hpp"
 #include "sim/plan.hpp"

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <memory>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/cli.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "emulator/orders.hpp"
-#include "emulator/outputs.hpp"
+#include "emulator/files/outputs.hpp"
 #include "emulator/profile.hpp"
 #include "emulator/sensitivity.hpp"
 #include "sim/programs/program.hpp"
@@ -143,7 +143,7 @@ void register_program_commands(CLI::App& app) {
     cmd->footer("Example: maniac tape --scene problem1 -o problem1.tape");
     cmd->callback([o] {
       guarded("tape", [&] {
-        // The output checked before any work (emulator/outputs.hpp): not the scene, its folder there.
+        // The output checked before any work (emulator/files/outputs.hpp): not the scene, its folder there.
         Outputs outputs({resolve_scene_path(o->scene)});
         outputs.check(o->out);
         const Scene scene = load_scene(resolve_scene_path(o->scene));

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/geometry.hpp"
 #include "sim/jacobian.hpp"
 #include "sim/scene_word.hpp"

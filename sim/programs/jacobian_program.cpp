@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/profile.hpp"
 #include "emulator/read_around.hpp"
 #include "emulator/run_report.hpp"
@@ -220,7 +220,7 @@ class JacobianProgram final : public HistoricalProgram {
   const ProgramInfo& info() const override {
     static const ProgramInfo i{"jacobian", "Jacobian (mesh) method", "jacobian.mas", Method::Jacobian, 2.0,
                                "LA-1557 (Ulam and Pasta 1953)", {"jacobian"},
-                               0.05};  // 117,000 orders a cycle (traces/jacobian.trace)
+                               0.05, ""};  // 117,000 orders a cycle (traces/jacobian.trace)
     return i;
   }
   void check(const Scene& scene) const override { (void)jacobian_layout(scene, scene.cycles); }

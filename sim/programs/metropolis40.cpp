@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 
 namespace maniac::sim::met40 {
 

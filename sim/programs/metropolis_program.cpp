@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "emulator/profile.hpp"
 #include "emulator/run_report.hpp"
 #include "sim/programs/metropolis40.hpp"
@@ -51,7 +51,7 @@ class MetropolisProgram final : public HistoricalProgram {
     static const ProgramInfo i{"metropolis", "Metropolis et al., rigid disks", "metropolis.mas", Method::Metropolis, 3.0,
                                "Metropolis, Rosenbluth, Rosenbluth, Teller and Teller, J. Chem. Phys. 21, 1087 (1953)",
                                {"metropolis"},
-                               0.18};  // about 0.42 million orders a cycle against 2.4
+                               0.18, ""};  // about 0.42 million orders a cycle against 2.4
     return i;
   }
   void check(const Scene& scene) const override { (void)met40::layout(scene, scene.cycles); }

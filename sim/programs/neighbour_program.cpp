@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "asm/assembler.hpp"
-#include "emulator/input_error.hpp"
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/input_error.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/orders.hpp"
 #include "emulator/profile.hpp"
 #include "sim/fixed40.hpp"
@@ -57,10 +57,10 @@ void check_scene(const Scene& s, const Geometry& g, std::size_t points) {
   if (s.variant != ForceVariant::OneSided) refuse(s, "a symmetrised force", "variant = \"one-sided\"");
   if (s.alpha != 1.0) refuse(s, fmt::format("alpha = {}", s.alpha), "alpha = 1");
   if (s.neighbours != 8) refuse(s, fmt::format("{} neighbours", s.neighbours), "count = 8");
-  if (s.candidates < 8 || s.candidates > 3 * M.cand_words) refuse(s, fmt::format("{} candidates", s.candidates), "8 to 51 candidates");
+  if (s.candidates < 8 || s.candidates > static_cast<int>(3 * M.cand_words)) refuse(s, fmt::format("{} candidates", s.candidates), "8 to 51 candidates");
   if (s.refresh != Refresh::Never) refuse(s, "candidate refresh", "refresh = \"never\"");
   if (g.periodic_x || g.periodic_y) refuse(s, "periodic walls", "mirror, reflect or open walls");
-  if (g.image_count > M.max_images) refuse(s, "more than 9 images", "at most 4 mirror walls");
+  if (g.image_count > static_cast<int>(M.max_images)) refuse(s, "more than 9 images", "at most 4 mirror walls");
   // The keys are rounded to spacing * 2^-24: 9 places of a length, 3 of r^2,
   // as the program's orders say (ADD 2^8, RSH 9; ADD 2^2, RSH 3).
   const auto places = [](double quantum, int scale) {
@@ -381,7 +381,7 @@ class NeighbourProgram final : public HistoricalProgram {
  public:
   const ProgramInfo& info() const override {
     static const ProgramInfo i{"neighbour", "neighbour method, straightforward", "neighbour.mas", Method::Neighbour, 3.0,
-                               "LA-1557 (Ulam and Pasta 1953)", {"problem1", "problem2"}};
+                               "LA-1557 (Ulam and Pasta 1953)", {"problem1", "problem2"}, 1.0, ""};
     return i;
   }
   void check(const Scene& scene) const override {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <memory>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "emulator/orders.hpp"
 #include "emulator/run_report.hpp"
 #include "sim/geometry.hpp"

@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "asm/assembler.hpp"
-#include "emulator/atomic_file.hpp"
-#include "emulator/home.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/home.hpp"
+#include "emulator/files/input_error.hpp"
 #include "emulator/read_around.hpp"
 
 

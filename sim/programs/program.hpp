@@ -39,7 +39,7 @@ struct AssembledProgram {
   bool has(const std::string& name) const { return slots.contains(name); }
 };
 
-// asm/programs/FILE under the project's home (emulator/home.hpp: MANIAC_HOME
+// asm/programs/FILE under the project's home (emulator/files/home.hpp: MANIAC_HOME
 // or the source tree); assemble_program throws std::runtime_error with the diagnostics.
 std::string program_source_path(const std::string& file);
 AssembledProgram assemble_program(const std::string& file);

@@ -3,7 +3,7 @@
 // line here (docs/architecture.md, "Adding a program").
 #include <fmt/format.h>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/programs/program.hpp"
 
 namespace maniac::sim {

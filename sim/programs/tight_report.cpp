@@ -12,7 +12,7 @@
 #include <map>
 #include <string>
 
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 #include "sim/programs/program.hpp"
 
 using namespace maniac;

@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/fixed40.hpp"
 #include "sim/programs/jacobian40.hpp"
 

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "emulator/cli.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/report/report.hpp"
 
 namespace maniac {

@@ -10,8 +10,8 @@
 #include <mutex>
 #include <thread>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/outputs.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/outputs.hpp"
 #include "emulator/orders.hpp"
 #include "emulator/profile.hpp"
 #include "sim/report/robustness.hpp"
@@ -145,7 +145,7 @@ ReportResult make_report(const ReportOptions& o) {
 
   // Everything is made; now the folder, as a whole: written beside the old
   // one and swapped in, so that a kill leaves the old report or the new one
-  // (emulator/outputs.hpp, replace_folder).
+  // (emulator/files/outputs.hpp, replace_folder).
   const auto path = [&](const std::string& name) { return (std::filesystem::path(o.out) / name).string(); };
   std::vector<std::pair<std::string, std::string>> files;
   for (const Picture& p : pictures) {

@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 #include "sim/plan.hpp"
 
 namespace maniac::report {

@@ -5,9 +5,9 @@
 #include <memory>
 #include <sstream>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/cli.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/report/robustness.hpp"
 #include "sim/stability/report.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 
 namespace maniac::jobs {
 namespace {

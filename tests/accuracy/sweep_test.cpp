@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <map>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "sim/accuracy/jobs.hpp"
 #include "sim/accuracy/result.hpp"
 #include "sim/neighbours.hpp"

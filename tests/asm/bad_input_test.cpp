@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "test_support.hpp"
 
 namespace maniac::assembly {

@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "asm/listing.hpp"
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/image.hpp"
 #include "test_support.hpp"
 

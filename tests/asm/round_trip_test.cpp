@@ -6,7 +6,7 @@
 #include <random>
 
 #include "asm/disassembler.hpp"
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "test_support.hpp"
 
 namespace maniac::assembly {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "asm/assembler.hpp"
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 
 namespace maniac::assembly::testing {
 

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <toml++/toml.h>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "tests/process.hpp"
 
 namespace maniac {

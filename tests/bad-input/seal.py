@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Seals a hand-edited saved state or native checkpoint again, as anyone can
-(the checksum has no key: emulator/sealed_file.hpp): drops a last
+(the checksum has no key: emulator/files/sealed_file.hpp): drops a last
 "checksum" line if there is one and appends the FNV-1a 64 of the bytes
 before it. How the catalogue's re-sealed cases were made:
     python3 tests/bad-input/seal.py FILE"""

@@ -24,12 +24,12 @@ target_link_libraries(make_order_cases PRIVATE maniac_emulator gmpxx gmp)
 maniac_test(machine_state_tests state_test.cpp formats_test.cpp profile_test.cpp machine_test.cpp)
 target_link_libraries(machine_state_tests PRIVATE maniac_emulator)
 
-# emulator/atomic_file with its own fsync, which sees what is flushed and when.
-maniac_test(atomic_file_tests atomic_file_test.cpp)
-target_link_libraries(atomic_file_tests PRIVATE maniac_emulator)
-# emulator/outputs: outputs checked first, written together, a report folder replaced whole; the one reader.
-maniac_test(outputs_tests outputs_test.cpp)
-target_link_libraries(outputs_tests PRIVATE maniac_emulator)
+# emulator/files/atomic_file with its own fsync, which sees what is flushed and when.
+maniac_test(atomic_file_tests files/atomic_file_test.cpp)
+target_link_libraries(atomic_file_tests PRIVATE maniac_files)
+# emulator/files/outputs: outputs checked first, written together, a report folder replaced whole; the one reader.
+maniac_test(outputs_tests files/outputs_test.cpp)
+target_link_libraries(outputs_tests PRIVATE maniac_files)
 
 # `maniac run --checkpoint-every`: killed with SIGKILL and resumed; cut and damaged checkpoints.
 maniac_test(run_checkpoint_tests checkpoint_test.cpp)

@@ -12,7 +12,7 @@
 #include <random>
 #include <thread>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "tests/process.hpp"
 
 namespace maniac {

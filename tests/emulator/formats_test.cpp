@@ -5,7 +5,7 @@
 #include "emulator/devices.hpp"
 #include "emulator/drum.hpp"
 #include "emulator/image.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 
 namespace maniac {
 namespace {

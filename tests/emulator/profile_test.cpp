@@ -6,8 +6,8 @@
 
 #include <algorithm>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/input_error.hpp"
 
 namespace maniac {
 namespace {

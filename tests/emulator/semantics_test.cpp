@@ -3,8 +3,8 @@
 // each a named machine choice (docs/machine.md, "Machine choices").
 #include <gtest/gtest.h>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/input_error.hpp"
 #include "tests/emulator/machine_fixture.hpp"
 
 namespace maniac::test {

@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "emulator/input_error.hpp"
-#include "emulator/sealed_file.hpp"
-#include "emulator/text_lines.hpp"
+#include "emulator/files/input_error.hpp"
+#include "emulator/files/sealed_file.hpp"
+#include "emulator/files/text_lines.hpp"
 
 namespace maniac {
 namespace {

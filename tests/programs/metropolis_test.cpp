@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "emulator/profile.hpp"
 #include "emulator/run_report.hpp"
 #include "sim/programs/metropolis40.hpp"

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "emulator/cli.hpp"
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 #include "emulator/orders.hpp"
 #include "sim/fixed40.hpp"
 #include "sim/geometry.hpp"

@@ -9,8 +9,8 @@
 
 #include <cmath>
 
-#include "emulator/home.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/home.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/programs/program.hpp"
 #include "sim/programs/tight40.hpp"
 

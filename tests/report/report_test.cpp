@@ -14,8 +14,8 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/home.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/home.hpp"
 #include "sim/programs/jacobian_program.hpp"
 #include "sim/programs/trace.hpp"
 #include "sim/report/document.hpp"

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 #include "sim/cell_list.hpp"
 #include "sim/geometry.hpp"
 #include "sim/neighbours.hpp"

@@ -13,10 +13,10 @@
 #include <random>
 #include <thread>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/home.hpp"
-#include "emulator/input_error.hpp"
-#include "emulator/sealed_file.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/home.hpp"
+#include "emulator/files/input_error.hpp"
+#include "emulator/files/sealed_file.hpp"
 #include "tests/process.hpp"
 
 namespace maniac::sim {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/cli.hpp"
 #include "sim/cell_list.hpp"
 #include "sim/scene.hpp"

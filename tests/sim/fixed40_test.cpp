@@ -7,8 +7,8 @@
 #include <cmath>
 #include <map>
 
-#include "emulator/home.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/home.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/compare.hpp"
 #include "sim/simulation.hpp"
 

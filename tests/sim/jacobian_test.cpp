@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 #include "sim/geometry.hpp"
 #include "sim/simulation.hpp"
 #include "tests/sim/lattice_scene.hpp"

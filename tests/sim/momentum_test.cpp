@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 #include "sim/plan.hpp"
 #include "sim/scene.hpp"
 

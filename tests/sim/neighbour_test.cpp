@@ -7,7 +7,7 @@
 #include <random>
 #include <utility>
 
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 #include "sim/cell_list.hpp"
 #include "sim/forces.hpp"
 #include "sim/plan.hpp"

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "emulator/home.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/home.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/state.hpp"
 
 namespace maniac::sim {

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 #include "sim/fixed40.hpp"
 #include "sim/plan.hpp"
 #include "sim/scene.hpp"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 #include "sim/plan.hpp"
 #include "sim/scene.hpp"
 

@@ -4,7 +4,7 @@
 // fast loop stopped at every limit on the way (the countdown's exact checks).
 #include <gtest/gtest.h>
 
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 #include "emulator/machine.hpp"
 #include "emulator/profile.hpp"
 #include "sim/programs/jacobian_program.hpp"

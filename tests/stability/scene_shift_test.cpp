@@ -2,7 +2,7 @@
 // kicks the named points, and a bad entry is a located error.
 #include <gtest/gtest.h>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/state.hpp"
 #include "support.hpp"
 

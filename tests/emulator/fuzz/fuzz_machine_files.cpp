@@ -11,9 +11,9 @@
 #include "emulator/drum.hpp"
 #include "emulator/image.hpp"
 #include "emulator/machine.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "emulator/profile.hpp"
-#include "emulator/sealed_file.hpp"
+#include "emulator/files/sealed_file.hpp"
 #include "emulator/state.hpp"
 
 namespace {

@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 #include "emulator/console/monitor.hpp"
 
 namespace {

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/scene.hpp"
 #include "sim/state.hpp"
 

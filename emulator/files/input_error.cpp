@@ -1,4 +1,4 @@
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 
 #include <fmt/format.h>
 

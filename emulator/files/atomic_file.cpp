@@ -1,4 +1,4 @@
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 
 namespace maniac {
 

@@ -2,7 +2,7 @@
 // crash cannot lose the new name. This program has its own fsync (the static
 // library's calls bind to it), which notes what each call flushed and whether
 // the target was in place by then, and can fail on a folder as a disk would.
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

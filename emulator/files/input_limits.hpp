@@ -1,10 +1,10 @@
-// The largest file of each format that read_file takes (emulator/atomic_file.hpp),
+// The largest file of each format that read_file takes (emulator/files/atomic_file.hpp),
 // so that a wrong or endless file is refused before any of it is read. Each
 // is far above what its format holds in use, and far below what would
 // exhaust a machine's memory (docs/reliability.md, "Inputs").
 #pragma once
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 
 namespace maniac {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <toml++/toml.h>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 
 namespace maniac {
 

@@ -1,4 +1,4 @@
-#include "emulator/outputs.hpp"
+#include "emulator/files/outputs.hpp"
 
 #include <fcntl.h>
 #include <stdio.h>

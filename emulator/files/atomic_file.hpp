@@ -17,7 +17,7 @@ void write_file_atomically(const std::string& path, std::string_view contents);
 // The one reader of every input file. Before reading any of it, it refuses a
 // folder, anything that is not a regular file (/dev/zero or a pipe would be
 // read until memory runs out) and a file larger than its format can hold:
-// `limit` names the format and its largest size (emulator/input_limits.hpp).
+// `limit` names the format and its largest size (emulator/files/input_limits.hpp).
 struct FileLimit {
   const char* holds;    // "a memory image"
   std::uint64_t bytes;  // the largest file of that format
@@ -56,7 +56,7 @@ class AtomicStream {
   void write(std::string_view text);
   void commit();  // throws std::runtime_error naming the path and the reason
   // commit() in two steps, so that several outputs are renamed together
-  // (emulator/outputs.hpp): prepare() writes out, flushes and closes the
+  // (emulator/files/outputs.hpp): prepare() writes out, flushes and closes the
   // temporary file (a failure removes it), publish() renames it onto the target.
   void prepare();
   void publish();

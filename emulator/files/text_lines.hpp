@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "emulator/word.hpp"
 
 namespace maniac {

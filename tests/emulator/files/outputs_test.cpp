@@ -1,7 +1,7 @@
 // emulator/outputs and the one reader (issue #20): every output checked
 // before any work, all outputs or none, a report folder replaced whole, and
 // no input read that is not a regular file of its format's size.
-#include "emulator/outputs.hpp"
+#include "emulator/files/outputs.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 
 namespace maniac {
 namespace {

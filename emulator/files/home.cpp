@@ -1,4 +1,4 @@
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 
 #include <cstdlib>
 

@@ -1,4 +1,4 @@
-#include "emulator/toml_file.hpp"
+#include "emulator/files/toml_file.hpp"
 
 #include <fmt/format.h>
 

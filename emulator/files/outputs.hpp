@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 
 namespace maniac {
 

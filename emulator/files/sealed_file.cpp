@@ -1,11 +1,11 @@
-#include "emulator/sealed_file.hpp"
+#include "emulator/files/sealed_file.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cstdint>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 
 namespace maniac {
 

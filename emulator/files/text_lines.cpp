@@ -1,4 +1,4 @@
-#include "emulator/text_lines.hpp"
+#include "emulator/files/text_lines.hpp"
 
 #include <fmt/format.h>
 
