@@ -217,6 +217,12 @@ namespace {
 
 class JacobianProgram final : public HistoricalProgram {
  public:
+  std::vector<MeshCell> mesh(const Scene& scene) const override {
+    const JacobianRun model(scene);
+    std::vector<MeshCell> out;
+    for (const Cell& c : model.cells()) out.push_back({{c.corner[0], c.corner[1], c.corner[2], c.corner[3]}});
+    return out;
+  }
   const ProgramInfo& info() const override {
     static const ProgramInfo i{"jacobian", "Jacobian (mesh) method", "jacobian.mas", Method::Jacobian, 2.0,
                                "LA-1557 (Ulam and Pasta 1953)", {"jacobian"},

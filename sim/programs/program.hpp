@@ -25,6 +25,12 @@ namespace maniac::sim {
 
 struct SiteLists;  // sim/neighbours.hpp (not included: its sim::Image would hide maniac::Image here)
 
+// A quadrilateral of the program's mesh: four of its sites, counter-clockwise
+// from the lower left (sim/geometry.hpp: site_x, site_y).
+struct MeshCell {
+  std::int32_t corner[4];
+};
+
 // A program source assembled. Its memory map comes from its own symbols:
 // C++ never keeps a second copy of an address the source defines.
 struct AssembledProgram {
@@ -106,6 +112,9 @@ class HistoricalProgram {
   // cycles < 0: the scene's; dump_every > 0: positions printed every K cycles.
   virtual Tape tape(const Scene& scene, int cycles, int dump_every) const = 0;
   virtual ProgramRun run(const Scene& scene, const std::string& profile, const RunOptions& options) const = 0;
+  // The cells joining the points, for a program whose points are a mesh's
+  // corners (the pictures draw them and count the tangled ones); else none.
+  virtual std::vector<MeshCell> mesh(const Scene&) const { return {}; }
 };
 
 // The registry, in the report's order.

@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 #include "sim/geometry.hpp"
-#include "sim/jacobian.hpp"
 #include "sim/report/canvas.hpp"
 #include "sim/report/plot.hpp"
 
@@ -46,9 +44,9 @@ void outline(cairo_t* cr, const Panel& p, const Scene& s) {
 }
 
 // The mesh's cells at a snapshot's positions; the count of tangled ones.
-int mesh(cairo_t* cr, const Panel& p, const Geometry& g, const std::vector<Cell>& cells, const State& st) {
+int mesh(cairo_t* cr, const Panel& p, const Geometry& g, const std::vector<MeshCell>& cells, const State& st) {
   int tangled = 0;
-  for (const Cell& c : cells) {
+  for (const MeshCell& c : cells) {
     double x[4], y[4];
     for (int k = 0; k < 4; ++k) x[k] = site_x(g, st, c.corner[k]), y[k] = site_y(g, st, c.corner[k]);
     // Twice the area: the cross product of the diagonals (corners counter-clockwise).
@@ -75,7 +73,7 @@ double speed(const State& s, std::size_t i) { return std::hypot(s.vx[i], s.vy[i]
 
 }  // namespace
 
-GasPicture render_gas(const Scene& scene, const std::vector<Snapshot>& snaps, const std::string& title) {
+GasPicture render_gas(const Scene& scene, const std::vector<MeshCell>& cells, const std::vector<Snapshot>& snaps, const std::string& title) {
   GasPicture out;
   out.title = title;
   const double vw = (scene.right - scene.left) * kScale, vh = (scene.top - scene.bottom) * kScale;
@@ -86,8 +84,6 @@ GasPicture render_gas(const Scene& scene, const std::vector<Snapshot>& snaps, co
   const double x0 = (out.width - kBarWidth - panels + kMargin) / 2;
   out.height = static_cast<int>(std::ceil(kTop + vh + 34 + kLegend));
   const Geometry g = make_geometry(scene);
-  std::optional<JacobianRun> jr;
-  if (scene.method == Method::Jacobian) jr.emplace(scene);
 
   double vmax = 0;
   for (const Snapshot& s : snaps)
@@ -110,7 +106,7 @@ GasPicture render_gas(const Scene& scene, const std::vector<Snapshot>& snaps, co
     cairo_clip(cr);
     cairo_set_source_rgb(cr, 0.985, 0.985, 0.985);
     cairo_paint(cr);
-    if (jr) out.tangled_cells += mesh(cr, p, g, jr->cells(), s.state);
+    out.tangled_cells += mesh(cr, p, g, cells, s.state);
     outline(cr, p, scene);
     for (std::size_t i = 0; i < s.state.size(); ++i) {
       cairo_arc(cr, p.px(s.state.x[i]), p.py(s.state.y[i]), 2.7, 0, 2 * M_PI);
@@ -176,7 +172,7 @@ GasPicture render_gas(const Scene& scene, const std::vector<Snapshot>& snaps, co
   cairo_set_source_rgb(cr, 0, 0, 0);
   text(cr, "gas at cycle 0 (surface and prominence)", lx + 28, ly, 0, 0.5, 11);
   lx += 270;
-  if (jr) {
+  if (!cells.empty()) {
     cairo_set_source_rgb(cr, 0.58, 0.64, 0.76);
     cairo_set_line_width(cr, 0.8);
     cairo_rectangle(cr, lx, ly - 6, 22, 12);

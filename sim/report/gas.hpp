@@ -20,6 +20,8 @@ struct GasPicture {
 };
 
 // Panels of `snapshots` (the mesh drawn when the scene's method is jacobian).
-GasPicture render_gas(const sim::Scene& scene, const std::vector<Snapshot>& snapshots, const std::string& title);
+// `mesh`: the cells joining the points (HistoricalProgram::mesh), drawn under them; may be empty.
+GasPicture render_gas(const sim::Scene& scene, const std::vector<sim::MeshCell>& mesh, const std::vector<Snapshot>& snapshots,
+                      const std::string& title);
 
 }  // namespace maniac::report

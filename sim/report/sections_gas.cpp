@@ -130,7 +130,7 @@ std::vector<Picture> gas_pictures(const ReportInput& in, std::map<std::string, i
   for (const Run* r : shown) {
     const std::string title = r->jacobian() ? fmt::format("{}: the Jacobian program's points and mesh (40-bit model = emulator)", r->scene_name)
                                             : fmt::format("{}: the neighbour program's points on the emulated machine", r->scene_name);
-    GasPicture g = render_gas(r->scene, r->snapshots, title);
+    GasPicture g = render_gas(r->scene, r->program->mesh(r->scene), r->snapshots, title);
     out.push_back({fmt::format("gas-{}.png", r->scene_name), g.png, g.width, g.height});
     tangled_cells[r->scene_name] = g.tangled_cells;
   }
