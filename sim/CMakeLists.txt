@@ -2,6 +2,9 @@
 # neighbour and Jacobian methods, the cell list, diagnostics, the 40-bit model.
 add_library(maniac_sim STATIC
   scene.cpp
+  scene_keys.cpp
+  scene_cli.cpp
+  snapshots.cpp
   scene_word.cpp
   lattice.cpp
   geometry.cpp

@@ -246,10 +246,10 @@ void apply_overrides(Scene& scene, const std::string& precision, int threads) {
 }
 
 NativeRun start_native_run(const std::string& scene_file, std::string scene_text, const std::string& precision, int threads,
-                           int cycles) {
+                           int cycles, const std::vector<std::string>& sets) {
   NativeRun run;
-  run.scene = parse_scene(scene_text, scene_file);
-  run.scene_text = std::move(scene_text);
+  run.scene = parse_scene(scene_text, scene_file, sets);
+  run.scene_text = scene_text_with_sets(scene_text, scene_file, sets);
   apply_overrides(run.scene, precision, threads);
   run.precision = precision;
   run.threads = threads;

@@ -19,7 +19,7 @@ namespace maniac::sim {
 
 // A native run that can be saved between cycles and taken up again.
 struct NativeRun {
-  std::string scene_text;  // the scene file as read, so a checkpoint needs nothing else
+  std::string scene_text;  // the scene file as read (with any --set in it), so a checkpoint needs nothing else
   Scene scene;             // as parsed, with the command line's overrides applied
   std::string precision;   // the --precision override, or empty
   int threads = 0;         // the --threads override, or 0
@@ -31,9 +31,10 @@ struct NativeRun {
 // Applies the overrides to a freshly parsed scene (InputError if they do not fit it).
 void apply_overrides(Scene& scene, const std::string& precision, int threads);
 
-// A new run from a scene file's text; the simulation at cycle 0, its record kept.
+// A new run from a scene file's text and the command line's --set overrides;
+// the simulation at cycle 0, its record kept.
 NativeRun start_native_run(const std::string& scene_file, std::string scene_text, const std::string& precision, int threads,
-                           int cycles);
+                           int cycles, const std::vector<std::string>& sets = {});
 
 std::string format_checkpoint(const NativeRun& run);
 // Throws InputError (file, line, what was expected) for any fault in the file.

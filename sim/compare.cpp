@@ -1,3 +1,4 @@
+#include "sim/scene_cli.hpp"
 #include "sim/compare.hpp"
 
 #include <fmt/core.h>
@@ -55,15 +56,17 @@ std::vector<PrecisionGap> compare_precisions(const Scene& scene, int cycles, con
 void register_compare_command(CLI::App& app) {
   struct Options {
     std::string scene;
+    std::vector<std::string> sets;
     int cycles = -1;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("precision", "Run a scene in double precision and in the 40-bit model; print how far apart they are");
   cmd->add_option("--scene", o->scene, "Scene file, or the name of one in sim/scenes")->required();
+  add_set_option(cmd, o->sets);
   cmd->add_option("--cycles", o->cycles, "Cycles (default: the scene's)")->check(CLI::Range(0, 1000000));
   cmd->callback([o] {
     try {
-      const Scene scene = load_scene(resolve_scene_path(o->scene));
+      const Scene scene = load_scene(resolve_scene_path(o->scene), o->sets);
       fmt::print("# 40-bit resolution: position 2^-33 = {:.3g}, velocity 2^-34 = {:.3g}\n", std::ldexp(1.0, -33), std::ldexp(1.0, -34));
       fmt::print("{:>6} {:>14} {:>14} {:>10}\n", "cycle", "max|dx|", "max|dv|", "nbr-diff");
       compare_precisions(scene, o->cycles < 0 ? scene.cycles : o->cycles, [](const PrecisionGap& g) {

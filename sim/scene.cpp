@@ -1,12 +1,16 @@
 #include "sim/scene.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <initializer_list>
+#include <map>
 #include <toml++/toml.h>
+#include <sstream>
 #include <utility>
 
 #include "emulator/atomic_file.hpp"
@@ -14,6 +18,7 @@
 #include "emulator/toml_file.hpp"
 #include "emulator/home.hpp"
 #include "emulator/input_error.hpp"
+#include "sim/scene_keys.hpp"
 
 namespace maniac::sim {
 
@@ -39,31 +44,37 @@ const char* diagnostic_name(Diagnostic d) {
 
 namespace {
 
-// Reads one file, remembering where each value came from so that every
-// complaint names the key and its line.
+// Reads one file (and the command line's --set), remembering where each
+// value came from so that every complaint names the key and its line. The
+// keys, how each is read and what each takes come from the table in
+// scene_keys.cpp.
 class Reader {
  public:
-  Reader(std::string file, const toml::table& root) : file_(std::move(file)), root_(root) {}
+  Reader(std::string file, const toml::table& root, const std::map<const toml::node*, Location>& given)
+      : file_(std::move(file)), root_(root), given_(given) {}
 
   Location at(const toml::node& n) const {
+    if (auto it = given_.find(&n); it != given_.end()) return it->second;
     return {file_, static_cast<int>(n.source().begin.line), static_cast<int>(n.source().begin.column)};
   }
+  NodePlace place() const {
+    return [this](const toml::node& n) { return at(n); };
+  }
   Location whole() const { return {file_, 0, 0}; }
-  bool has_time_cycles() const {
-    const toml::node* t = root_.get("time");
-    return t != nullptr && t->is_table() && t->as_table()->get("cycles") != nullptr;
+  bool has(const char* table, const char* key) const {
+    const toml::node* t = root_.get(table);
+    return t != nullptr && t->is_table() && t->as_table()->get(key) != nullptr;
   }
 
-  // Every key of `t` must be one of `known`; `where` names the table.
-  void only(const toml::table& t, const std::string& where, std::initializer_list<const char*> known) const {
+  // Every key of `t` must be one of the table's (scene_keys.cpp); `where` names the table.
+  void only(const toml::table& t, const std::string& where) const {
+    std::vector<std::string> known = scene_table_keys(where);
+    if (where.empty())
+      for (const std::string& table : scene_tables()) known.push_back(table);
     for (const auto& [key, node] : t) {
       const std::string_view name = key.str();  // clang 14 lets no lambda capture a structured binding
-      const bool ok = std::any_of(known.begin(), known.end(), [&](const char* k) { return name == k; });
-      if (!ok) {
-        std::string list;
-        for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-        throw InputError(at(node), fmt::format("unknown key '{}{}'", where.empty() ? "" : where + ".", key.str()), list);
-      }
+      if (std::find(known.begin(), known.end(), name) == known.end())
+        throw InputError(at(node), fmt::format("unknown key '{}{}'", where.empty() ? "" : where + ".", key.str()), fmt::format("{}", fmt::join(known, ", ")));
     }
   }
 
@@ -74,65 +85,100 @@ class Reader {
     return n->as_table();
   }
 
-  void number(const toml::table* t, const char* sec, const char* key, double& out) const {
-    const toml::node* n = t == nullptr ? nullptr : t->get(key);
-    if (n == nullptr) return;
-    if (const auto* f = n->as_floating_point()) out = f->get();
-    else if (const auto* i = n->as_integer()) out = static_cast<double>(i->get());
-    else throw InputError(at(*n), fmt::format("'{}.{}' is not a number", sec, key), "a number");
-    if (!std::isfinite(out)) throw InputError(at(*n), fmt::format("'{}.{}' is not finite", sec, key), "a finite number");
+  // The table's keys that the file gives, read in the table's order.
+  const toml::table* read(const char* name, Scene& s) const {
+    const toml::table* t = name[0] != 0 ? section(name) : &root_;
+    if (t == nullptr) return nullptr;
+    only(*t, name);
+    const NodePlace where = place();
+    for (const SceneKey& k : scene_keys())
+      if (k.table() == name)
+        if (const toml::node* n = t->get(k.leaf())) k.read(k, *n, s, where);
+    return t;
   }
 
-  void integer(const toml::table* t, const char* sec, const char* key, int& out) const {
-    const toml::node* n = t == nullptr ? nullptr : t->get(key);
-    if (n == nullptr) return;
-    const auto* i = n->as_integer();
-    if (i == nullptr) throw InputError(at(*n), fmt::format("'{}.{}' is not an integer", sec, key), "an integer");
-    if (i->get() < -1000000000 || i->get() > 1000000000)
-      throw InputError(at(*n), fmt::format("'{}.{}' is out of range", sec, key), "an integer of at most 10^9");
-    out = static_cast<int>(i->get());
-  }
-
-  void pair(const toml::table* t, const char* sec, const char* key, double& x, double& y) const {
-    const toml::node* n = t == nullptr ? nullptr : t->get(key);
-    if (n == nullptr) return;
-    const auto* arr = n->as_array();
-    if (arr == nullptr || arr->size() != 2 || !(*arr)[0].is_number() || !(*arr)[1].is_number())
-      throw InputError(at(*n), fmt::format("'{}.{}' is not a pair of numbers", sec, key), "[x, y]");
-    x = (*arr)[0].value<double>().value();
-    y = (*arr)[1].value<double>().value();
-    if (!std::isfinite(x) || !std::isfinite(y))
-      throw InputError(at(*n), fmt::format("'{}.{}' is not finite", sec, key), "a pair of finite numbers");
-  }
-
-  template <typename Enum>
-  void choice(const toml::table* t, const char* sec, const char* key, Enum& out,
-              std::initializer_list<std::pair<const char*, Enum>> options) const {
-    const toml::node* n = t == nullptr ? nullptr : t->get(key);
-    if (n == nullptr) return;
-    std::string list;
-    for (const auto& o : options) list += (list.empty() ? "\"" : ", \"") + std::string(o.first) + "\"";
-    const auto* s = n->as_string();
-    if (s != nullptr)
-      for (const auto& o : options)
-        if (s->get() == o.first) {
-          out = o.second;
-          return;
-        }
-    throw InputError(at(*n), fmt::format("bad value for '{}{}'", sec[0] ? std::string(sec) + "." : "", key), "one of " + list);
-  }
-
-  // A value check after reading: `ok` false names the key's own line.
-  void require(bool ok, const toml::table* t, const char* sec, const char* key, const std::string& expected) const {
+  // A value check after reading: `ok` false names the key's own line, and
+  // what the key takes (its range in the table).
+  void require(bool ok, const char* key) const {
     if (ok) return;
-    const toml::node* n = t == nullptr ? nullptr : t->get(key);
-    throw InputError(n != nullptr ? at(*n) : whole(), fmt::format("impossible value for '{}.{}'", sec, key), expected);
+    const SceneKey* k = find_scene_key(key);
+    if (k == nullptr) throw std::logic_error(std::string("no scene key ") + key);
+    const toml::node* t = root_.get(k->table());
+    const toml::node* n = t != nullptr && t->is_table() ? t->as_table()->get(k->leaf()) : nullptr;
+    throw InputError(n != nullptr ? at(*n) : whole(), fmt::format("impossible value for '{}'", key), k->range);
   }
 
  private:
   std::string file_;
   const toml::table& root_;
+  const std::map<const toml::node*, Location>& given_;
 };
+
+// `--set KEY=VALUE`: the value put into the file's table before it is read,
+// so that it is checked as the file's own would be; `given` remembers the
+// nodes it made, for the complaints to name the --set rather than a line.
+void apply_set(toml::table& root, const std::string& set, std::map<const toml::node*, Location>& given) {
+  const Location where{"--set " + set, 0, 0};
+  const std::size_t eq = set.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError(where, "no KEY=VALUE", "a scene key, '=' and a value, such as time.dt=0.03125");
+  std::string name = set.substr(0, eq);
+  const std::string value = set.substr(eq + 1);
+  if (find_scene_key(name) == nullptr) {
+    // A last part that only one key has stands for that key (dt: time.dt).
+    const SceneKey* only = nullptr;
+    int matches = 0;
+    for (const SceneKey& k : scene_keys())
+      if (k.leaf() == name) only = &k, ++matches;
+    if (matches == 1) name = only->name;
+    if (matches > 1) {
+      std::vector<std::string> which;
+      for (const SceneKey& k : scene_keys())
+        if (k.leaf() == name) which.push_back(k.name);
+      throw InputError(where, fmt::format("'{}' is the last part of more than one scene key", name),
+                       fmt::format("the whole key: {}", fmt::join(which, " or ")));
+    }
+  }
+  const SceneKey* key = find_scene_key(name);
+  if (key == nullptr) {
+    const std::size_t dot = name.find('.');
+    const std::string table = dot == std::string::npos ? std::string() : name.substr(0, dot);
+    const std::vector<std::string> tables = scene_tables();
+    std::vector<std::string> known;
+    if (!table.empty() && std::find(tables.begin(), tables.end(), table) != tables.end()) {
+      for (const std::string& leaf : scene_table_keys(table)) known.push_back(table + "." + leaf);
+    } else {
+      known = scene_table_keys("");
+      for (const std::string& t : tables) known.push_back(t + ".KEY");
+    }
+    throw InputError(where, fmt::format("unknown scene key '{}'", name),
+                     fmt::format("one of {} (docs/scenes.md lists every key)", fmt::join(known, ", ")));
+  }
+  // The value as TOML; a word that is none (reflect) as a string.
+  toml::table parsed;
+  try {
+    const std::string doc = "v = " + value;
+    parsed = toml::parse(std::string_view(doc), std::string_view("--set"));
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{};
+    parsed.insert("v", value);
+  }
+  toml::table* into = &root;
+  if (!key->table().empty()) {
+    toml::node* t = root.get(key->table());
+    if (t == nullptr) t = &root.insert_or_assign(key->table(), toml::table{}).first->second;
+    if (!t->is_table()) throw InputError(where, fmt::format("the scene's '{}' is not a table", key->table()), "a table to set the key in");
+    into = t->as_table();
+  }
+  parsed.get("v")->visit([&](auto&& v) { into->insert_or_assign(key->leaf(), std::move(v)); });
+  toml::node& made = *into->get(key->leaf());
+  // The value and everything in it (an array's items) are the --set's.
+  const std::function<void(toml::node&)> mark = [&](toml::node& n) {
+    given[&n] = where;
+    if (auto* a = n.as_array())
+      for (auto& item : *a) mark(item);
+  };
+  mark(made);
+}
 
 // [metropolis]: the hard-disk problem's own keys (method = "metropolis").
 void read_metropolis(const Reader& r, Scene& s) {
@@ -141,37 +187,19 @@ void read_metropolis(const Reader& r, Scene& s) {
     throw InputError(r.at(*t), "a [metropolis] table in a scene whose method is not \"metropolis\"", "method = \"metropolis\"");
   if (s.method != Method::Metropolis) return;
   MetropolisScene& m = s.metropolis;
-  if (!r.has_time_cycles()) s.cycles = 64;  // the paper's 48 to 64 cycles a point, after up to 16
+  if (!r.has("time", "cycles")) s.cycles = 64;  // the paper's 48 to 64 cycles a point, after up to 16
   if (t == nullptr) return;
   m.line = static_cast<int>(t->source().begin.line);
-  r.only(*t, "metropolis",
-         {"per_row", "rows", "nu", "diameter", "alpha", "zone_limit", "zones", "seed", "print_every", "cycles"});
-  r.integer(t, "metropolis", "per_row", m.per_row);
-  r.integer(t, "metropolis", "rows", m.rows);
-  r.number(t, "metropolis", "nu", m.nu);
-  r.number(t, "metropolis", "diameter", m.diameter);
-  r.number(t, "metropolis", "alpha", m.alpha);
-  r.number(t, "metropolis", "zone_limit", m.zone_limit);
-  r.integer(t, "metropolis", "zones", m.zones);
-  r.integer(t, "metropolis", "print_every", m.print_every);
-  r.integer(t, "metropolis", "cycles", s.cycles);
-  if (const toml::node* n = t->get("seed")) {
-    const auto* i = n->as_integer();
-    if (i == nullptr || i->get() <= 0 || i->get() >= (std::int64_t{1} << 38))
-      throw InputError(r.at(*n), "'metropolis.seed' is not an integer in (0, 2^38)", "a 38-digit binary number, 0 < seed < 274877906944");
-    m.seed = i->get();
-  }
-  r.require(m.per_row >= 2 && m.per_row <= 1000, t, "metropolis", "per_row", "2 <= per_row <= 1000");
-  r.require(m.rows >= 2 && m.rows <= 1000 && m.rows % 2 == 0, t, "metropolis", "rows",
-            "an even number of rows from 2 to 1000 (the shifted rows must meet across the box)");
-  r.require(m.nu >= 0 && m.nu < 8, t, "metropolis", "nu", "0 <= nu < 8");
-  r.require(m.diameter >= 0 && m.diameter < m.spacing(), t, "metropolis", "diameter", "0 < diameter < 1 / per_row (0: from nu)");
-  r.require(m.alpha >= 0 && m.alpha < 0.25, t, "metropolis", "alpha", "0 <= alpha < 1/4 of the box (0: d - d0)");
-  r.require(m.zone_limit > 1 && m.zone_limit * m.d0() + m.max_move() < 0.25, t, "metropolis", "zone_limit",
-            "K > 1 with K d0 + alpha < 1/4 of the box");
-  r.require(m.zones >= 1 && m.zones <= 4096, t, "metropolis", "zones", "1 <= zones <= 4096");
-  r.require(m.print_every >= 1, t, "metropolis", "print_every", "print_every >= 1");
-  r.require(s.cycles >= 0 && s.cycles <= 10000000, t, "metropolis", "cycles", "0 <= cycles <= 10^7");
+  r.read("metropolis", s);
+  r.require(m.per_row >= 2 && m.per_row <= 1000, "metropolis.per_row");
+  r.require(m.rows >= 2 && m.rows <= 1000 && m.rows % 2 == 0, "metropolis.rows");
+  r.require(m.nu >= 0 && m.nu < 8, "metropolis.nu");
+  r.require(m.diameter >= 0 && m.diameter < m.spacing(), "metropolis.diameter");
+  r.require(m.alpha >= 0 && m.alpha < 0.25, "metropolis.alpha");
+  r.require(m.zone_limit > 1 && m.zone_limit * m.d0() + m.max_move() < 0.25, "metropolis.zone_limit");
+  r.require(m.zones >= 1 && m.zones <= 4096, "metropolis.zones");
+  r.require(m.print_every >= 1, "metropolis.print_every");
+  r.require(s.cycles >= 0 && s.cycles <= 10000000, "metropolis.cycles");
 }
 
 }  // namespace
@@ -199,137 +227,58 @@ void check_precision(Scene& s, const Location& loc) {
     throw InputError(loc, "the Jacobian method runs in double precision", "precision = \"double\"");
 }
 
-Scene parse_scene(const std::string& text, const std::string& file) {
-  const toml::table root = parse_toml(file, text);
-  const Reader r(file, root);
-  r.only(root, "", {"name", "method", "program", "vessel", "walls", "gas", "force", "time", "neighbours", "run", "diagnostics", "jacobian", "metropolis"});
+Scene parse_scene(const std::string& text, const std::string& file, const std::vector<std::string>& sets) {
+  toml::table root = parse_toml(file, text);
+  std::map<const toml::node*, Location> given;
+  for (const std::string& set : sets) apply_set(root, set, given);
+  const Reader r(file, root, given);
+  r.only(root, "");
 
   Scene s;
   s.file = file;
   s.name = std::filesystem::path(file).stem().string();
-  if (const toml::node* n = root.get("name")) {
-    if (!n->is_string()) throw InputError(r.at(*n), "'name' is not a string", "a string");
-    s.name = n->as_string()->get();
-  }
-  if (const toml::node* n = root.get("program")) {
-    if (!n->is_string()) throw InputError(r.at(*n), "'program' is not a string", "the name of a historical program");
-    s.program = n->as_string()->get();
-  }
-  r.choice(&root, "", "method", s.method, {{"neighbour", Method::Neighbour}, {"jacobian", Method::Jacobian}, {"metropolis", Method::Metropolis}});
+  r.read("", s);
 
-  const toml::table* vessel = r.section("vessel");
-  if (vessel) r.only(*vessel, "vessel", {"left", "right", "bottom", "top"});
-  r.number(vessel, "vessel", "left", s.left);
-  r.number(vessel, "vessel", "right", s.right);
-  r.number(vessel, "vessel", "bottom", s.bottom);
-  r.number(vessel, "vessel", "top", s.top);
-  r.require(s.right > s.left, vessel, "vessel", "right", "right > left");
-  r.require(s.top > s.bottom, vessel, "vessel", "top", "top > bottom");
+  r.read("vessel", s);
+  r.require(s.right > s.left, "vessel.right");
+  r.require(s.top > s.bottom, "vessel.top");
 
-  const toml::table* walls = r.section("walls");
-  if (walls) r.only(*walls, "walls", {"left", "right", "bottom", "top", "neighbours"});
-  r.choice(walls, "walls", "neighbours", s.walls.neighbours, {{"searched", WallNeighbours::Searched}, {"kept", WallNeighbours::Kept}});
-  const std::initializer_list<std::pair<const char*, WallModel>> models = {
-      {"mirror", WallModel::Mirror}, {"reflect", WallModel::Reflect}, {"open", WallModel::Open}, {"periodic", WallModel::Periodic}};
-  r.choice(walls, "walls", "left", s.walls.left, models);
-  r.choice(walls, "walls", "right", s.walls.right, models);
-  r.choice(walls, "walls", "bottom", s.walls.bottom, models);
-  r.choice(walls, "walls", "top", s.walls.top, models);
-  r.require((s.walls.left == WallModel::Periodic) == (s.walls.right == WallModel::Periodic), walls, "walls", "right",
-            "left and right both periodic or neither");
-  r.require((s.walls.top == WallModel::Periodic) == (s.walls.bottom == WallModel::Periodic), walls, "walls", "top",
-            "top and bottom both periodic or neither");
+  r.read("walls", s);
+  r.require((s.walls.left == WallModel::Periodic) == (s.walls.right == WallModel::Periodic), "walls.right");
+  r.require((s.walls.top == WallModel::Periodic) == (s.walls.bottom == WallModel::Periodic), "walls.top");
 
-  const toml::table* gas = r.section("gas");
-  if (gas)
-    r.only(*gas, "gas", {"spacing", "surface", "top", "prominence_base", "prominence_height", "prominence_centre", "points",
-                         "velocity", "mass", "shift"});
   s.prominence_centre = s.axis();
-  r.number(gas, "gas", "spacing", s.spacing);
-  r.number(gas, "gas", "surface", s.surface);
-  r.number(gas, "gas", "top", s.gas_top);
-  r.number(gas, "gas", "prominence_base", s.prominence_base);
-  r.number(gas, "gas", "prominence_height", s.prominence_height);
-  r.number(gas, "gas", "prominence_centre", s.prominence_centre);
-  r.integer(gas, "gas", "points", s.expected_points);
-  if (gas && gas->get("points")) s.expected_points_line = static_cast<int>(gas->get("points")->source().begin.line);
-  r.pair(gas, "gas", "velocity", s.velocity_x, s.velocity_y);
-  r.number(gas, "gas", "mass", s.mass);
-  if (const toml::node* n = gas ? gas->get("shift") : nullptr) {
-    const auto* arr = n->as_array();
-    if (arr == nullptr) throw InputError(r.at(*n), "'gas.shift' is not an array", "[[point, dx, dy], ...]");
-    for (const auto& item : *arr) {
-      const auto* t = item.as_array();
-      const bool shape = t != nullptr && (t->size() == 3 || t->size() == 5) && (*t)[0].is_integer() &&
-                         std::all_of(t->begin() + 1, t->end(), [](const toml::node& v) { return v.is_number(); });
-      if (!shape) throw InputError(r.at(item), "a 'gas.shift' entry is not [point, dx, dy] or [point, dx, dy, vx, vy]",
-                                   "[point index, dx, dy] or [point index, dx, dy, vx, vy]");
-      const auto num = [&](std::size_t k) { return k < t->size() ? (*t)[k].value<double>().value() : 0.0; };
-      const std::int64_t point = (*t)[0].value<std::int64_t>().value();
-      if (point < 0 || point > 1000000000)
-        throw InputError(r.at((*t)[0]), fmt::format("'gas.shift' point {} is out of range", point), "a point index from 0 to 10^9");
-      for (std::size_t k = 1; k < t->size(); ++k)
-        if (!std::isfinite(num(k))) throw InputError(r.at((*t)[k]), "a 'gas.shift' value is not finite", "a finite number");
-      s.shifts.push_back({static_cast<int>(point), num(1), num(2), num(3), num(4),
-                          static_cast<int>(item.source().begin.line)});
-    }
-  }
-  r.require(s.spacing > 0 && s.spacing <= (s.right - s.left), gas, "gas", "spacing", "0 < spacing <= vessel width");
-  r.require(s.surface >= s.bottom && s.surface < s.top, gas, "gas", "surface", "bottom <= surface < top");
-  r.require(s.gas_top > s.surface && s.gas_top <= s.top, gas, "gas", "top", "surface < gas top <= vessel top");
-  r.require(s.prominence_base >= 0, gas, "gas", "prominence_base", "a base >= 0");
-  r.require(s.prominence_height >= 0 && s.surface - s.prominence_height >= s.bottom, gas, "gas", "prominence_height",
-            "a height >= 0 that stays inside the vessel");
-  r.require(s.expected_points >= 0, gas, "gas", "points", "a count >= 0 (0: no check)");
-  r.require(s.mass > 0, gas, "gas", "mass", "mass > 0");
+  const toml::table* gas = r.read("gas", s);
+  if (gas && gas->get("points")) s.expected_points_line = r.at(*gas->get("points")).line;
   const double width = s.right - s.left, height = s.top - s.bottom;
-  r.require(width / s.spacing * (height / s.spacing) <= 1e7, gas, "gas", "spacing", "at most 10^7 lattice sites in the vessel");
+  r.require(s.spacing > 0 && s.spacing <= width && width / s.spacing * (height / s.spacing) <= 1e7, "gas.spacing");
+  r.require(s.surface >= s.bottom && s.surface < s.top, "gas.surface");
+  r.require(s.gas_top > s.surface && s.gas_top <= s.top, "gas.top");
+  r.require(s.prominence_base >= 0, "gas.prominence_base");
+  r.require(s.prominence_height >= 0 && s.surface - s.prominence_height >= s.bottom, "gas.prominence_height");
+  r.require(s.expected_points >= 0, "gas.points");
+  r.require(s.mass > 0, "gas.mass");
 
-  const toml::table* force = r.section("force");
-  if (force) r.only(*force, "force", {"a", "alpha", "variant", "gravity"});
-  r.number(force, "force", "a", s.a);
-  r.number(force, "force", "alpha", s.alpha);
-  r.choice(force, "force", "variant", s.variant,
-           {{"one-sided", ForceVariant::OneSided}, {"either", ForceVariant::Either}, {"both", ForceVariant::Both}});
-  r.pair(force, "force", "gravity", s.gravity_x, s.gravity_y);
-  r.require(s.a > 0, force, "force", "a", "a > 0 (the force is repulsive)");
-  r.require(s.alpha > 0 && s.alpha <= 8, force, "force", "alpha", "0 < alpha <= 8");
+  r.read("force", s);
+  r.require(s.a > 0, "force.a");
+  r.require(s.alpha > 0 && s.alpha <= 8, "force.alpha");
 
-  const toml::table* time = r.section("time");
-  if (time) r.only(*time, "time", {"dt", "cycles", "integrator"});
-  r.number(time, "time", "dt", s.dt);
-  r.integer(time, "time", "cycles", s.cycles);
-  r.choice(time, "time", "integrator", s.integrator, {{"leapfrog", Integrator::Leapfrog}, {"euler", Integrator::Euler}});
-  r.require(s.dt > 0 && s.dt <= 1, time, "time", "dt", "0 < dt <= 1");
-  r.require(s.cycles >= 0 && s.cycles <= 10000000, time, "time", "cycles", "0 <= cycles <= 10^7");
+  r.read("time", s);
+  r.require(s.dt > 0 && s.dt <= 1, "time.dt");
+  r.require(s.cycles >= 0 && s.cycles <= 10000000, "time.cycles");
 
-  const toml::table* nb = r.section("neighbours");
-  if (nb) r.only(*nb, "neighbours", {"count", "candidates", "metric", "ties", "refresh", "refresh_every", "refresh_distance"});
-  r.integer(nb, "neighbours", "count", s.neighbours);
-  r.integer(nb, "neighbours", "candidates", s.candidates);
-  r.choice(nb, "neighbours", "metric", s.metric, {{"manhattan", Metric::Manhattan}, {"euclidean", Metric::Euclidean}});
-  r.choice(nb, "neighbours", "ties", s.ties, {{"max", TieRule::Max}, {"euclidean", TieRule::Euclidean}, {"index", TieRule::Index}});
-  r.choice(nb, "neighbours", "refresh", s.refresh, {{"never", Refresh::Never}, {"every", Refresh::Every}, {"moved", Refresh::Moved}});
-  r.integer(nb, "neighbours", "refresh_every", s.refresh_every);
-  r.number(nb, "neighbours", "refresh_distance", s.refresh_distance);
-  r.require(s.neighbours >= 1 && s.neighbours <= 64, nb, "neighbours", "count", "1 <= count <= 64");
-  r.require(s.candidates >= s.neighbours && s.candidates <= 1000, nb, "neighbours", "candidates", "count <= candidates <= 1000");
-  r.require(s.refresh_every >= 1, nb, "neighbours", "refresh_every", "refresh_every >= 1");
-  r.require(s.refresh_distance > 0, nb, "neighbours", "refresh_distance", "refresh_distance > 0");
+  r.read("neighbours", s);
+  r.require(s.neighbours >= 1 && s.neighbours <= 64, "neighbours.count");
+  r.require(s.candidates >= s.neighbours && s.candidates <= 1000, "neighbours.candidates");
+  r.require(s.refresh_every >= 1, "neighbours.refresh_every");
+  r.require(s.refresh_distance > 0, "neighbours.refresh_distance");
 
-  const toml::table* run = r.section("run");
-  if (run) r.only(*run, "run", {"precision", "threads"});
-  r.choice(run, "run", "precision", s.precision,
-           {{"double", Precision::Double}, {"fixed40", Precision::Fixed40}, {"modern", Precision::Modern}});
-  r.integer(run, "run", "threads", s.threads);
-  r.require(s.threads >= 1 && s.threads <= 256, run, "run", "threads", "1 <= threads <= 256");
+  const toml::table* run = r.read("run", s);
+  r.require(s.threads >= 1 && s.threads <= 256, "run.threads");
 
-  const toml::table* jac = r.section("jacobian");
-  if (jac) r.only(*jac, "jacobian", {"pressure", "gamma"});
-  r.number(jac, "jacobian", "pressure", s.pressure);
-  r.number(jac, "jacobian", "gamma", s.gamma);
-  r.require(s.pressure > 0, jac, "jacobian", "pressure", "pressure > 0");
-  r.require(s.gamma >= 1 && s.gamma <= 5, jac, "jacobian", "gamma", "1 <= gamma <= 5");
+  r.read("jacobian", s);
+  r.require(s.pressure > 0, "jacobian.pressure");
+  r.require(s.gamma >= 1 && s.gamma <= 5, "jacobian.gamma");
 
   read_metropolis(r, s);
 
@@ -342,41 +291,7 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   else
     s.record = {Diagnostic::Energy,         Diagnostic::Momentum,        Diagnostic::Centre,      Diagnostic::MinDistance,
                 Diagnostic::NeighbourChanges, Diagnostic::CandidateMisses, Diagnostic::WallContacts};
-  const toml::table* diag = r.section("diagnostics");
-  if (diag) {
-    r.only(*diag, "diagnostics", {"record"});
-    if (const toml::node* n = diag->get("record")) {
-      const auto* arr = n->as_array();
-      if (arr == nullptr) throw InputError(r.at(*n), "'diagnostics.record' is not an array", "an array of names");
-      s.record.clear();
-      const Diagnostic all[] = {Diagnostic::Energy,        Diagnostic::Momentum,         Diagnostic::Centre,
-                                Diagnostic::MinDistance,   Diagnostic::NeighbourChanges, Diagnostic::CandidateMisses,
-                                Diagnostic::WallContacts,  Diagnostic::MinJacobian,      Diagnostic::MeshNeighbours};
-      std::string list;
-      for (Diagnostic d : all) list += (list.empty() ? "" : ", ") + std::string(diagnostic_name(d));
-      for (const auto& item : *arr) {
-        const auto* str = item.as_string();
-        const Diagnostic* found = nullptr;
-        if (str != nullptr)
-          for (const Diagnostic& d : all)
-            if (str->get() == diagnostic_name(d)) found = &d;
-        if (found == nullptr) throw InputError(r.at(item), "unknown diagnostic in 'diagnostics.record'", list);
-        const bool jacobian_only = *found == Diagnostic::MinJacobian || *found == Diagnostic::MeshNeighbours;
-        const bool neighbour_only = *found == Diagnostic::CandidateMisses || *found == Diagnostic::NeighbourChanges ||
-                                    *found == Diagnostic::WallContacts;
-        if (jacobian_only && s.method != Method::Jacobian)
-          throw InputError(r.at(item), fmt::format("diagnostic '{}' belongs to the Jacobian method", str->get()),
-                           "method = \"jacobian\" or another diagnostic");
-        if (neighbour_only && s.method != Method::Neighbour)
-          throw InputError(r.at(item), fmt::format("diagnostic '{}' belongs to the neighbour method", str->get()),
-                           "method = \"neighbour\" or another diagnostic");
-        if (*found == Diagnostic::CandidateMisses && s.precision == Precision::Modern)
-          throw InputError(r.at(item), "modern mode has no candidates, so no candidate misses",
-                           "precision = \"double\" or \"fixed40\"");
-        if (!s.records(*found)) s.record.push_back(*found);
-      }
-    }
-  }
+  r.read("diagnostics", s);
 
   {
     const toml::node* where = run ? run->get("precision") : nullptr;
@@ -385,14 +300,40 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   return s;
 }
 
-Scene load_scene(const std::string& path) {
-  std::string text;
+std::string read_scene_text(const std::string& path) {
   try {
-    text = read_file(path, kSceneFile);
+    return read_file(path, kSceneFile);
   } catch (const UnreadableFile& e) {
+    if (!std::filesystem::exists(path))
+      throw InputError({path, 0, 0}, "no such scene file, nor a built-in scene of that name",
+                       fmt::format("a scene file, or one of the built-in scenes {}", fmt::join(builtin_scenes(), ", ")));
     throw InputError({path, 0, 0}, e.reason(), "a readable scene file");
   }
-  return parse_scene(text, path);
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& sets) {
+  return parse_scene(read_scene_text(path), path, sets);
+}
+
+std::string scene_text_with_sets(const std::string& text, const std::string& file, const std::vector<std::string>& sets) {
+  if (sets.empty()) return text;
+  toml::table root = parse_toml(file, text);
+  std::map<const toml::node*, Location> given;
+  for (const std::string& set : sets) apply_set(root, set, given);
+  std::ostringstream out;
+  out << "# " << file << " with";
+  for (const std::string& set : sets) out << " --set " << set;
+  out << "\n" << root << "\n";
+  return out.str();
+}
+
+std::vector<std::string> builtin_scenes() {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(home_path("sim/scenes"), ec))
+    if (e.path().extension() == ".toml") out.push_back(e.path().stem().string());
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 std::string resolve_scene_path(const std::string& name_or_path) {

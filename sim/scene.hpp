@@ -149,9 +149,19 @@ struct Scene {
   double axis() const { return 0.5 * (left + right); }
 };
 
-// Reads and checks a scene. Throws InputError naming the file, line and key.
-Scene parse_scene(const std::string& text, const std::string& file);
-Scene load_scene(const std::string& path);
+// Reads and checks a scene, with the command line's `--set KEY=VALUE`
+// overrides (docs/scenes.md) put in before it is read. Throws InputError
+// naming the file, line and key, or the --set.
+Scene parse_scene(const std::string& text, const std::string& file, const std::vector<std::string>& sets = {});
+Scene load_scene(const std::string& path, const std::vector<std::string>& sets = {});
+// A scene file's text; an InputError naming the built-in scenes when there is no such file.
+std::string read_scene_text(const std::string& path);
+// The scene file's text with the overrides in it, as one TOML document (what
+// a checkpoint keeps, so that a resumed run needs no --set); `text` itself
+// when there are none.
+std::string scene_text_with_sets(const std::string& text, const std::string& file, const std::vector<std::string>& sets);
+// The names of the scenes in sim/scenes, sorted.
+std::vector<std::string> builtin_scenes();
 // The checks that tie the precision to the rest of the scene (also run when
 // the command line overrides the precision); `where` is blamed.
 void check_precision(Scene& scene, const Location& where);

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <deque>
 #include <memory>
+#include <optional>
 
 #include "emulator/atomic_file.hpp"
 #include "emulator/cli.hpp"
@@ -15,6 +17,8 @@
 #include "sim/programs/program.hpp"
 #include "sim/programs/trace.hpp"
 #include "sim/scene.hpp"
+#include "sim/scene_cli.hpp"
+#include "sim/snapshots.hpp"
 
 namespace maniac {
 
@@ -131,11 +135,13 @@ void register_program_commands(CLI::App& app) {
   {
     struct Options {
       std::string scene, program, out;
+      std::vector<std::string> sets;
       int cycles = -1, dump_every = 0;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("tape", "Write the data tape of a scene's historical program (maniac-tape 1)");
     cmd->add_option("--scene", o->scene, "Scene file, or the name of one in sim/scenes")->required();
+    add_set_option(cmd, o->sets);
     cmd->add_option("--program", o->program, "Historical program (default: the scene's, or the first that runs its method)");
     cmd->add_option("-o,--out,--output", o->out, "Tape file (default: standard output)");
     cmd->add_option("--cycles", o->cycles, "Cycles the tape asks for (default: the scene's)")->check(CLI::Range(0, 1000000));
@@ -146,7 +152,7 @@ void register_program_commands(CLI::App& app) {
         // The output checked before any work (emulator/outputs.hpp): not the scene, its folder there.
         Outputs outputs({resolve_scene_path(o->scene)});
         outputs.check(o->out);
-        const Scene scene = load_scene(resolve_scene_path(o->scene));
+        const Scene scene = load_scene(resolve_scene_path(o->scene), o->sets);
         const std::string text = format_tape(programs_for(scene, o->program).front()->tape(scene, o->cycles, o->dump_every));
         if (o->out.empty()) {
           fmt::print("{}", text);
@@ -160,39 +166,58 @@ void register_program_commands(CLI::App& app) {
   // ---- maniac compare ----
   {
     struct Options {
-      std::string scene, program, profile = "all", write_trace, check_trace;
-      int cycles = -1;
+      std::string scene, program, profile = "all", write_trace, check_trace, snapshots;
+      std::vector<std::string> sets;
+      int cycles = -1, every = 10;
       bool quiet = false;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand(
         "compare", "Run a scene's historical program on the emulator beside the 40-bit model and the double reference");
     cmd->add_option("--scene", o->scene, "Scene file, or the name of one in sim/scenes")->required();
+    add_set_option(cmd, o->sets);
     cmd->add_option("--program", o->program, "Historical program, or all that run the scene (default: the scene's own)");
     cmd->add_option("--profile", o->profile, "Machine profile, or all (default)");
     cmd->add_option("--cycles", o->cycles, "Cycles (default: the scene's)")->check(CLI::Range(0, 1000000));
     cmd->add_option("--write-trace", o->write_trace, "Write the golden trace of the run (the first program's, first profile's) to FILE");
     cmd->add_option("--check-trace", o->check_trace, "Compare the run (the first program's, first profile's) with a golden trace; exit 4 if it differs");
+    cmd->add_option("--snapshots", o->snapshots,
+                    "Write the points as the machine holds them to DIR every --snapshot-every cycles and at the end, a series a run: "
+                    "DIR/SCENE-PROGRAM-PROFILE.csv, _CCCCCC.vtp and .pvd (ParaView)");
+    cmd->add_option("--snapshot-every", o->every, "Cycles between snapshots (default 10)")->check(CLI::Range(1, 1000000));
     cmd->add_flag("-q,--quiet", o->quiet, "Only the summaries, not every cycle");
     cmd->footer("Exit: 0 the words match; 1 bad input or an output that cannot be written; 2 usage; 3 a run stopped early;\n"
                   "4 words (or the trace) differ.\n"
-                  "Example: maniac compare --scene problem1 --program all --profile all -q");
+                  "Example: maniac compare --scene problem1 --program all --profile all -q\n"
+                  "         maniac compare --scene problem1 --set time.cycles=20 --profile ias --snapshots snap -q");
     cmd->callback([o] {
       guarded("compare", [&] {
         // --write-trace checked before the runs (minutes of them): its folder
         // exists, and it is neither the scene nor the trace checked against.
         Outputs outputs({resolve_scene_path(o->scene), o->check_trace});
         outputs.check(o->write_trace);
-        const Scene scene = load_scene(resolve_scene_path(o->scene));
+        const Scene scene = load_scene(resolve_scene_path(o->scene), o->sets);
         const std::vector<const HistoricalProgram*> programs = programs_for(scene, o->program);
         const std::vector<std::string> profiles = profile_list(o->profile);
+        // A snapshot series a run (the points as the machine holds them), its files checked before any run.
+        std::deque<SnapshotSeries> series;
+        const int cycles = o->cycles < 0 ? scene.cycles : o->cycles;
+        if (!o->snapshots.empty())
+          for (const HistoricalProgram* program : programs)
+            for (const std::string& name : profiles)
+              series.emplace_back(outputs, o->snapshots, o->every, fmt::format("{}-{}-{}", scene.name, program->info().name, name),
+                                  snapshot_time_step(scene), 0, cycles);
         int status = 0;
         bool first = true;
+        std::size_t k = 0;
         for (const HistoricalProgram* program : programs)
           for (const std::string& name : profiles) {
             RunOptions ro;
             ro.cycles = o->cycles;
+            SnapshotSeries* snap = series.empty() ? nullptr : &series[k++];
+            if (snap) ro.on_cycle = [&](const CycleView& v) { snap->see(v.cycle, v.machine); };
             const ProgramRun run = program->run(scene, name, ro);
+            if (snap) snap->finish();
             status = std::max(status, print_run(*program, run, o->quiet));
             if (first && !o->write_trace.empty()) write_trace_file(o->write_trace, make_trace(run.comparison));
             if (first && !o->check_trace.empty()) {
@@ -206,6 +231,7 @@ void register_program_commands(CLI::App& app) {
             }
             first = false;
           }
+        outputs.commit();
         if (status != 0) exit_with(status);
       });
     });

@@ -3,6 +3,7 @@
 add_library(maniac_report STATIC
   canvas.cpp
   plot.cpp
+  figure_data.cpp
   gas.cpp
   document.cpp
   runs.cpp

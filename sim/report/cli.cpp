@@ -9,6 +9,7 @@
 #include "emulator/cli.hpp"
 #include "emulator/input_error.hpp"
 #include "sim/report/report.hpp"
+#include "sim/scene_cli.hpp"
 
 namespace maniac {
 
@@ -20,6 +21,17 @@ void register_report_commands(CLI::App& app) {
   cmd->add_option("--cycles", o->cycles, "Cycles of each run (default: 100)")->check(CLI::Range(1, 100000));
   cmd->add_option("--profile", o->profile, "Machine profile, or all (default)");
   cmd->add_option("-j,--jobs", o->jobs, "Runs at once (default: 2)")->check(CLI::Range(1, 64));
+  cmd->add_option("--scene", o->scenes, "A scene of one's own (file, or a name in sim/scenes; repeatable): run by every program that takes it, "
+                                        "with its pictures, their CSVs and its rows in the tables")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sim::add_set_option(cmd, o->sets);
+  cmd->add_option("--snapshots", o->snapshots,
+                  "Write the points of every run under the first profile to DIR every --snapshot-every cycles and at the end "
+                  "(DIR/SCENE-PROGRAM-PROFILE.csv, _CCCCCC.vtp and .pvd for ParaView)");
+  cmd->add_option("--snapshot-every", o->snapshot_every, "Cycles between snapshots (default 10)")->check(CLI::Range(1, 100000));
+  cmd->footer("Example: maniac reproduce --out out\n"
+              "         maniac reproduce --out mine --cycles 20 --profile maniac --scene my.toml --set gas.prominence_height=7 --snapshots snap");
   cmd->callback([o] {
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };

@@ -1,8 +1,10 @@
 #include "sim/report/report.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <atomic>
+#include <deque>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -13,7 +15,10 @@
 #include "emulator/atomic_file.hpp"
 #include "emulator/outputs.hpp"
 #include "emulator/orders.hpp"
+#include "emulator/input_error.hpp"
 #include "emulator/profile.hpp"
+#include "sim/snapshots.hpp"
+#include "sim/report/figure_data.hpp"
 #include "sim/report/robustness.hpp"
 #include "sim/report/sections.hpp"
 
@@ -102,7 +107,57 @@ ReportResult make_report(const ReportOptions& o) {
         if (p == in.profiles.front()) q.snapshot_cycles = in.snapshot_cycles;
         work.push_back(q);
       }
+  // One's own scenes, after the report's (the inference takes each program's
+  // first scene: the report's own): every program of the scene's method that
+  // takes it; one that refuses it says why in the report.
+  if (!o.sets.empty() && o.scenes.empty()) throw InputError({"--set", 0, 0}, "--set without --scene", "--scene FILE for the overrides to apply to");
+  std::vector<std::string> own;
+  for (const std::string& file : o.scenes) {
+    const Scene scene = load_scene(resolve_scene_path(file), o.sets);
+    for (const RunRequest& q : work)
+      if (q.scene == scene.name || std::filesystem::path(q.scene).stem() == scene.name)
+        throw InputError({scene.file, 0, 0}, fmt::format("a second scene named '{}' in the report", scene.name), "--set name=ANOTHER");
+    std::vector<std::string> ran, refused;
+    for (const HistoricalProgram* program : historical_programs()) {
+      if (program->info().method != scene.method) continue;
+      try {
+        program->check(scene);
+      } catch (const InputError& e) {
+        refused.push_back(fmt::format("the {} refuses it: {}", program->info().title, e.what()));
+        continue;
+      }
+      ran.push_back(program->info().title);
+      for (const std::string& p : in.profiles) {
+        RunRequest q;
+        q.program = program->info().name;
+        q.scene = resolve_scene_path(file);
+        q.sets = o.sets;
+        q.profile = p;
+        q.cycles = o.cycles;
+        if (p == in.profiles.front()) q.snapshot_cycles = in.snapshot_cycles;
+        work.push_back(q);
+      }
+    }
+    std::string note = fmt::format("`{}` ({}{}): ", scene.name, file, o.sets.empty() ? "" : fmt::format(", with --set {}", fmt::join(o.sets, " --set ")));
+    note += ran.empty() ? "no historical program runs it, so it has no pictures or rows here" : fmt::format("run by the {}", fmt::join(ran, " and the "));
+    if (!refused.empty()) note += "; " + fmt::format("{}", fmt::join(refused, "; "));
+    own.push_back(note);
+  }
+  // A snapshot series for each run under the first profile, its files checked before any run.
+  Outputs snapshot_files({o.out});
+  std::deque<SnapshotSeries> series;
+  if (!o.snapshots.empty() && std::filesystem::path(o.snapshots).lexically_normal() == std::filesystem::path(o.out).lexically_normal())
+    throw std::runtime_error("cannot write the snapshots to " + o.snapshots + ": it is the report's folder, which is replaced whole (expected another folder)");
+  if (!o.snapshots.empty())
+    for (RunRequest& q : work) {
+      if (q.profile != in.profiles.front()) continue;
+      const Scene scene = load_scene(resolve_scene_path(q.scene), q.sets);
+      series.emplace_back(snapshot_files, o.snapshots, o.snapshot_every, fmt::format("{}-{}-{}", scene.name, q.program, q.profile),
+                          snapshot_time_step(scene), 0, o.cycles);
+      q.series = &series.back();
+    }
   in.runs = run_all(work, o);
+  for (SnapshotSeries& s : series) s.finish();
 
   // The pictures, then the text that shows them.
   std::vector<Picture> pictures = figure1_pictures(in);
@@ -122,6 +177,10 @@ ReportResult make_report(const ReportOptions& o) {
   doc.paragraph(fmt::format("Produced by `maniac reproduce --cycles {} --profile {}`: {}; each run on the emulator under each profile ({}) for "
                             "{} cycles, beside the native 40-bit model (word for word) and the double-precision reference.",
                             o.cycles, o.profile, fmt::join(programs, "; "), fmt::join(in.profiles, ", "), o.cycles));
+  if (!own.empty()) {
+    doc.paragraph("Scenes given with `--scene`, beside the report's own (their rows and pictures follow the report's):");
+    doc.list(own);
+  }
   machine_time_section(in, doc, result);
   inference_section(in, doc, result);
   figure1_section(in, doc, pictures, result);
@@ -136,7 +195,8 @@ ReportResult make_report(const ReportOptions& o) {
   memory_section(in, doc);
   doc.heading(2, "Files");
   std::vector<std::string> listed = {"report.md, and report.html: the same, the pictures inline"};
-  for (const Picture& p : pictures) listed.push_back(fmt::format("[{}]({}) ({} x {})", p.name, p.name, p.width, p.height));
+  for (const Picture& p : pictures)
+    listed.push_back(fmt::format("[{}]({}) ({} x {}), its numbers [{}]({})", p.name, p.name, p.width, p.height, csv_name(p.name), csv_name(p.name)));
   doc.list(listed);
 
   std::map<std::string, std::string> by_name;
@@ -150,12 +210,15 @@ ReportResult make_report(const ReportOptions& o) {
   std::vector<std::pair<std::string, std::string>> files;
   for (const Picture& p : pictures) {
     files.emplace_back(p.name, p.png);
+    files.emplace_back(csv_name(p.name), p.csv);
     result.files.push_back(path(p.name));
+    result.files.push_back(path(csv_name(p.name)));
     result.images.push_back({p.name, p.width, p.height});
   }
   files.emplace_back("report.html", html);
   files.emplace_back("report.md", md);
   replace_folder(o.out, files);
+  snapshot_files.commit();
   result.files.insert(result.files.begin(), {path("report.md"), path("report.html")});
   result.markdown = md;
   return result;

@@ -18,6 +18,13 @@ struct ReportOptions {
   int cycles = 100;
   std::string profile = "all";  // a profile name, or all (maniac, ias)
   int jobs = 2;                 // runs at once
+  // Scenes of one's own (files or sim/scenes names), run by every program
+  // that takes them, beside the report's own; `sets` (KEY=VALUE) apply to them.
+  std::vector<std::string> scenes, sets;
+  // The points of every run under the first profile, every snapshot_every
+  // cycles and at the end (sim/snapshots.hpp); empty: none.
+  std::string snapshots;
+  int snapshot_every = 10;
   // Called as the work goes on (from the runs' threads, one call at a time):
   // (share of the work done, 0-1; the run that advanced it).
   std::function<void(double, const std::string&)> progress;
@@ -65,7 +72,7 @@ struct SpeedFit {
 };
 
 struct ReportResult {
-  std::vector<std::string> files;  // written, report.md first, then report.html
+  std::vector<std::string> files;  // written, report.md first, then report.html (the snapshots not among them)
   std::vector<ReportImage> images; // the pictures, as drawn
   std::size_t differing_words = 0; // emulator against the 40-bit model, all runs (must be 0)
   bool stopped = false;            // a run stopped early

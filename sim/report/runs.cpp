@@ -68,17 +68,17 @@ class ChangeCounter {
 }  // namespace
 
 double run_cost(const RunRequest& q) {
-  const Scene scene = load_scene(resolve_scene_path(q.scene));
+  const Scene scene = load_scene(resolve_scene_path(q.scene), q.sets);
   const HistoricalProgram& program = q.program.empty() ? program_for(scene) : historical_program(q.program);
   return program.info().cycle_cost * (q.cycles + 1.0);
 }
 
 Run execute(const RunRequest& q) {
   Run r;
-  r.scene = load_scene(resolve_scene_path(q.scene));
+  r.scene = load_scene(resolve_scene_path(q.scene), q.sets);
   const Scene& scene = r.scene;
   r.program = q.program.empty() ? &program_for(scene) : &historical_program(q.program);
-  r.scene_name = q.scene;
+  r.scene_name = scene.name;  // a file's scene by its name, as the pictures' files are named
   r.profile = q.profile;
   const double cost = r.program->info().cycle_cost;
   ChangeCounter changes(scene);
@@ -91,6 +91,7 @@ Run execute(const RunRequest& q) {
     if (wanted(q, v.cycle)) r.snapshots.push_back({v.cycle, v.machine, ""});
     if (!q.snapshot_cycles.empty()) last = Snapshot{v.cycle, v.machine, ""};
     if (v.chosen) changes.cycle(v.cycle, *v.chosen), chooses = true;
+    if (q.series) q.series->see(v.cycle, v.machine);
     if (q.advance) q.advance(cost);
   };
   ProgramRun run = r.program->run(scene, q.profile, o);

@@ -15,6 +15,7 @@
 #include "sim/programs/comparison.hpp"
 #include "sim/programs/program.hpp"
 #include "sim/scene.hpp"
+#include "sim/snapshots.hpp"
 #include "sim/state.hpp"
 
 namespace maniac::report {
@@ -65,9 +66,11 @@ struct Run {
 struct RunRequest {
   std::string program;  // empty: the scene's own (sim::program_for)
   std::string scene, profile;
+  std::vector<std::string> sets;  // the scene's --set overrides
   int cycles = 100;
   std::vector<int> snapshot_cycles;  // empty: no pictures from this run
   bool with_double = true;
+  sim::SnapshotSeries* series = nullptr;  // sees every cycle's points when given
   // Called with the work done since the last call, in units of run_cost:
   // after each cycle of a neighbour run, at the end of a Jacobian run.
   std::function<void(double)> advance;

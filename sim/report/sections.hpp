@@ -17,6 +17,7 @@ namespace maniac::report {
 struct Picture {
   std::string name, png;
   int width = 0, height = 0;
+  std::string csv;  // the numbers drawn (figure_data.hpp), written beside the PNG
 };
 
 // What every section reads.

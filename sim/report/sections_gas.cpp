@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/report/figure_data.hpp"
 #include "sim/report/gas.hpp"
 #include "sim/report/plot.hpp"
 #include "sim/report/sections.hpp"
@@ -22,7 +23,7 @@ const CycleComparison* at_cycle(const Run& r, int cycle) {
   return nullptr;
 }
 
-Picture picture(const std::string& name, const LinePlot& p) { return {name, render_png(p), p.width, p.height}; }
+Picture picture(const std::string& name, const LinePlot& p) { return {name, render_png(p), p.width, p.height, figure_csv(p)}; }
 
 // Each scene once, under the first profile, as its first program ran it.
 std::vector<const Run*> scenes_shown(const ReportInput& in) {
@@ -131,7 +132,7 @@ std::vector<Picture> gas_pictures(const ReportInput& in, std::map<std::string, i
     const std::string title = r->jacobian() ? fmt::format("{}: the Jacobian program's points and mesh (40-bit model = emulator)", r->scene_name)
                                             : fmt::format("{}: the neighbour program's points on the emulated machine", r->scene_name);
     GasPicture g = render_gas(r->scene, r->snapshots, title);
-    out.push_back({fmt::format("gas-{}.png", r->scene_name), g.png, g.width, g.height});
+    out.push_back({fmt::format("gas-{}.png", r->scene_name), g.png, g.width, g.height, figure_csv(r->snapshots)});
     tangled_cells[r->scene_name] = g.tangled_cells;
   }
   {

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "emulator/orders.hpp"
+#include "sim/report/figure_data.hpp"
 #include "sim/report/plot.hpp"
 #include "sim/report/sections.hpp"
 #include "sim/report/statements.hpp"
@@ -20,7 +21,7 @@ std::string class_label(int c) { return std::string(time_class_name(static_cast<
 
 double reported(const Run& r) { return r.program->info().reported_minutes; }
 
-Picture picture(const std::string& name, const StackedBars& c) { return {name, render_png(c), c.width, c.height}; }
+Picture picture(const std::string& name, const StackedBars& c) { return {name, render_png(c), c.width, c.height, figure_csv(c)}; }
 
 }  // namespace
 

@@ -8,6 +8,7 @@ maniac_test(sim_tests
   jacobian_test.cpp
   fixed40_test.cpp
   cli_test.cpp
+  scene_keys_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE maniac_sim)
 
@@ -17,3 +18,13 @@ maniac_test(native_checkpoint_tests checkpoint_test.cpp)
 target_link_libraries(native_checkpoint_tests PRIVATE maniac_sim)
 target_compile_definitions(native_checkpoint_tests PRIVATE MANIAC_BINARY="$<TARGET_FILE:maniac>")
 add_dependencies(native_checkpoint_tests maniac)
+
+# Snapshots (sim/snapshots.*): `maniac native`, `compare` and `reproduce`
+# write the points as CSV, VTK PolyData and a ParaView collection, read back
+# here and checked against the runs' own states.
+maniac_test(snapshot_tests snapshots_test.cpp)
+target_link_libraries(snapshot_tests PRIVATE maniac_report)
+
+# README.md's walk-through from a fresh clone to ParaView files and a report, run as written.
+add_test(NAME readme_walkthrough COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_walkthrough.sh $<TARGET_FILE:maniac> ${PROJECT_SOURCE_DIR})
+set_tests_properties(readme_walkthrough PROPERTIES ENVIRONMENT "MANIAC_HOME=${PROJECT_SOURCE_DIR}" TIMEOUT 600)
