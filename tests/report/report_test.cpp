@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -16,9 +18,11 @@
 
 #include "emulator/atomic_file.hpp"
 #include "emulator/home.hpp"
+#include "emulator/input_error.hpp"
 #include "sim/programs/jacobian_program.hpp"
 #include "sim/programs/trace.hpp"
 #include "sim/report/document.hpp"
+#include "sim/report/figure_data.hpp"
 #include "sim/report/plot.hpp"
 #include "sim/report/sections.hpp"
 
@@ -99,7 +103,7 @@ TEST_F(ThreeCycles, WritesEveryFileAndNothingElse) {
   EXPECT_EQ(r.differing_words, 0u);
   EXPECT_FALSE(r.stopped);
   std::set<std::string> expected = {"report.md", "report.html"};
-  for (const ReportImage& im : r.images) expected.insert(im.name);
+  for (const ReportImage& im : r.images) expected.insert(im.name), expected.insert(csv_name(im.name));
   for (const char* name : {"figure1.png", "time-by-class.png", "time-by-section.png", "gas-problem1.png", "gas-problem2.png",
                            "gas-jacobian.png", "neighbour-changes.png", "deviation.png"})
     EXPECT_TRUE(expected.contains(name)) << name;
@@ -206,6 +210,58 @@ TEST_F(ThreeCycles, JacobianNumbersMatchItsTrace) {
   const TimingRow& row = timing_row(*result_, "jacobian", "jacobian", "maniac");
   EXPECT_DOUBLE_EQ(row.minutes, sum / 3 / 60e9);
   EXPECT_EQ(row.reported, 2.0);
+}
+
+// The numbers behind every picture: a CSV beside each PNG, linked from
+// report.md, holding what was drawn.
+TEST_F(ThreeCycles, EveryPictureHasItsNumbersBesideIt) {
+  for (const ReportImage& im : result_->images) {
+    const std::string csv = read_file((*dir_ / csv_name(im.name)).string());
+    EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 1) << im.name;
+    EXPECT_NE(result_->markdown.find("(" + csv_name(im.name) + ")"), std::string::npos) << im.name;
+  }
+  // Figure 1's emulated E1/E2 of problem 1 is the table's, cycle by cycle.
+  const std::string figure1 = read_file((*dir_ / "figure1.csv").string());
+  EXPECT_EQ(figure1.rfind("series,x,y\n", 0), 0u);
+  for (const Figure1Row& row : result_->figure1) {
+    const std::string y = std::isnan(row.ratio_emulated[0]) ? "" : fmt::format("{}", row.ratio_emulated[0]);
+    EXPECT_NE(figure1.find(fmt::format("\nproblem1 emulator,{},{}\n", row.cycle, y)), std::string::npos) << row.cycle;
+  }
+  // The gas picture's points: every point of each snapshot drawn (256 points, cycles 0 and 3).
+  const std::string gas = read_file((*dir_ / "gas-problem1.csv").string());
+  EXPECT_EQ(gas.rfind("cycle,point,x,y,vx,vy\n", 0), 0u);
+  EXPECT_EQ(std::count(gas.begin(), gas.end(), '\n'), 1 + 2 * 256);
+}
+
+// A scene of one's own: run by the programs that take it, with its picture
+// and rows; a program that refuses it says so in the report.
+TEST(Report, AScenesOwnGetsItsPicturesAndTheRefusalsAreSaid) {
+  const fs::path dir = scratch("own"), snaps = scratch("own-snapshots");
+  ReportOptions o;
+  o.out = dir.string();
+  o.cycles = 2;
+  o.profile = "maniac";
+  o.scenes = {"problem2"};
+  o.sets = {"name=mine", "walls.bottom=open"};
+  o.snapshots = snaps.string();
+  o.snapshot_every = 1;
+  const ReportResult r = make_report(o);
+  EXPECT_EQ(r.differing_words, 0u);
+  EXPECT_TRUE(fs::is_regular_file(dir / "gas-mine.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "gas-mine.csv"));
+  EXPECT_NE(r.markdown.find("`mine` (problem2, with --set name=mine --set walls.bottom=open): run by the"), std::string::npos);
+  EXPECT_NE(r.markdown.find("refuses it: "), std::string::npos);  // the tight program takes no open wall
+  EXPECT_TRUE(std::any_of(r.timing.begin(), r.timing.end(), [](const TimingRow& t) { return t.scene == "mine"; }));
+  // Its points every cycle, and the report's own runs' too.
+  for (int c = 0; c <= 2; ++c) EXPECT_TRUE(fs::is_regular_file(snaps / fmt::format("mine-neighbour-maniac_{:06}.vtp", c))) << c;
+  EXPECT_TRUE(fs::is_regular_file(snaps / "problem1-neighbour-maniac.pvd"));
+  // --set applies to one's own scenes only: without --scene it is refused.
+  ReportOptions bad = o;
+  bad.scenes.clear();
+  bad.out = scratch("own-bad").string();
+  EXPECT_THROW(make_report(bad), InputError);
+  fs::remove_all(dir);
+  fs::remove_all(snaps);
 }
 
 TEST(Report, AFailedRunLeavesNoFiles) {

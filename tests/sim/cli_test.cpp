@@ -63,6 +63,30 @@ TEST(Cli, BadSceneExitsWithOne) {
   std::filesystem::remove(path);
 }
 
+// --set: the run is the scene's with the key changed; a checkpoint keeps the
+// change, so the resumed run needs no --set; a bad --set writes nothing.
+TEST(Cli, SetIsTheRunsAndTheCheckpointKeepsIt) {
+  const auto dir = std::filesystem::temp_directory_path() / "maniac_sim_cli_set";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string whole = (dir / "whole.csv").string(), resumed = (dir / "resumed.csv").string(), state = (dir / "s.native").string();
+  const std::string plain = (dir / "plain.csv").string();
+  ASSERT_EQ(run({"native", "--scene", "problem1", "--set", "time.dt=0.03125", "--cycles", "6", "--csv", whole, "--quiet"}), 0);
+  ASSERT_EQ(run({"native", "--scene", "problem1", "--cycles", "6", "--csv", plain, "--quiet"}), 0);
+  EXPECT_NE(read_file(whole), read_file(plain));
+  EXPECT_NE(read_file(whole).find("\n6,0.1875,"), std::string::npos);  // t = 6 x 1/32
+  ASSERT_EQ(run({"native", "--scene", "problem1", "--set", "time.dt=0.03125", "--cycles", "3", "--save-state", state, "--quiet"}), 0);
+  ASSERT_EQ(run({"native", "--resume", state, "--cycles", "6", "--csv", resumed, "--quiet"}), 0);
+  const std::string w = read_file(whole), r = read_file(resumed);
+  EXPECT_EQ(w.substr(w.find("\n6,")), r.substr(r.find("\n6,")));
+  EXPECT_NE(run({"native", "--resume", state, "--set", "time.dt=0.0625", "--quiet"}), 0);  // a usage error: the checkpoint keeps the scene
+  const std::string none = (dir / "none.csv").string();
+  EXPECT_EQ(run({"native", "--scene", "problem1", "--set", "walls.kind=open", "--csv", none, "--quiet"}), 1);
+  EXPECT_EQ(run({"native", "--scene", "problem1", "--set", "time.dt=0", "--csv", none, "--quiet"}), 1);
+  EXPECT_FALSE(std::filesystem::exists(none));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, JacobianPrecisionOverrideIsALocatedError) {
   EXPECT_EQ(run({"native", "--scene", "jacobian", "--precision", "fixed40", "--quiet"}), 1);
 }
