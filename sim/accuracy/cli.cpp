@@ -109,7 +109,7 @@ void register_accuracy(CLI::App& bench) {
   auto no_positions = std::make_shared<bool>(false);
   CLI::App* run = acc->add_subcommand("run", "One configuration: run it, time it, measure its error; one result line");
   run->add_option("--scene", jo->scene, "Scene file, or the name of one in sim/scenes");
-  run->add_option("--set", jo->set, "Override: section.key=value (TOML value); repeatable");
+  run->add_option("--set", jo->set, "Override a scene key, KEY=VALUE as in docs/scenes.md (repeatable)");
   run->add_option("--engine", jo->engine, "native (the scene's precision) or emulated (the 40-bit program)")
       ->check(CLI::IsMember({"native", "emulated"}));
   run->add_option("--reference", jo->reference, "same (the job's neighbour rule), exact (k nearest every cycle) or none")

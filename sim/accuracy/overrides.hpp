@@ -10,9 +10,9 @@
 
 namespace maniac::accuracy {
 
-// Loads the scene (a path or a name in sim/scenes) and applies the overrides in
-// order. A bad override is an InputError naming the override; a value the scene
-// reader refuses names the key and "(with overrides)".
+// Loads the scene (a path or a name in sim/scenes) with the overrides, as
+// every command's --set does (sim/scene.hpp): a bad override or a value the
+// scene reader refuses is an InputError naming the --set and the key.
 sim::Scene load_scene_with(const std::string& scene, const std::vector<std::string>& overrides);
 
 }  // namespace maniac::accuracy
