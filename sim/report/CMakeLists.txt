@@ -12,6 +12,7 @@ add_library(maniac_report STATIC
   sections_gas.cpp
   sections_inference.cpp
   robustness.cpp
+  own_scenes.cpp
   report.cpp
   cli.cpp
 )

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <atomic>
 #include <deque>
 #include <cmath>
@@ -19,6 +20,8 @@
 #include "emulator/profile.hpp"
 #include "sim/snapshots.hpp"
 #include "sim/report/figure_data.hpp"
+#include "sim/report/gas.hpp"
+#include "sim/report/own_scenes.hpp"
 #include "sim/report/robustness.hpp"
 #include "sim/report/sections.hpp"
 
@@ -107,42 +110,7 @@ ReportResult make_report(const ReportOptions& o) {
         if (p == in.profiles.front()) q.snapshot_cycles = in.snapshot_cycles;
         work.push_back(q);
       }
-  // One's own scenes, after the report's (the inference takes each program's
-  // first scene: the report's own): every program of the scene's method that
-  // takes it; one that refuses it says why in the report.
-  if (!o.sets.empty() && o.scenes.empty()) throw InputError({"--set", 0, 0}, "--set without --scene", "--scene FILE for the overrides to apply to");
-  std::vector<std::string> own;
-  for (const std::string& file : o.scenes) {
-    const Scene scene = load_scene(resolve_scene_path(file), o.sets);
-    for (const RunRequest& q : work)
-      if (q.scene == scene.name || std::filesystem::path(q.scene).stem() == scene.name)
-        throw InputError({scene.file, 0, 0}, fmt::format("a second scene named '{}' in the report", scene.name), "--set name=ANOTHER");
-    std::vector<std::string> ran, refused;
-    for (const HistoricalProgram* program : historical_programs()) {
-      if (program->info().method != scene.method) continue;
-      try {
-        program->check(scene);
-      } catch (const InputError& e) {
-        refused.push_back(fmt::format("the {} refuses it: {}", program->info().title, e.what()));
-        continue;
-      }
-      ran.push_back(program->info().title);
-      for (const std::string& p : in.profiles) {
-        RunRequest q;
-        q.program = program->info().name;
-        q.scene = resolve_scene_path(file);
-        q.sets = o.sets;
-        q.profile = p;
-        q.cycles = o.cycles;
-        if (p == in.profiles.front()) q.snapshot_cycles = in.snapshot_cycles;
-        work.push_back(q);
-      }
-    }
-    std::string note = fmt::format("`{}` ({}{}): ", scene.name, file, o.sets.empty() ? "" : fmt::format(", with --set {}", fmt::join(o.sets, " --set ")));
-    note += ran.empty() ? "no historical program runs it, so it has no pictures or rows here" : fmt::format("run by the {}", fmt::join(ran, " and the "));
-    if (!refused.empty()) note += "; " + fmt::format("{}", fmt::join(refused, "; "));
-    own.push_back(note);
-  }
+  std::vector<OwnScene> own = own_scene_runs(o, in.profiles, in.snapshot_cycles, work);
   // A snapshot series for each run under the first profile, its files checked before any run.
   Outputs snapshot_files({o.out});
   std::deque<SnapshotSeries> series;
@@ -156,11 +124,27 @@ ReportResult make_report(const ReportOptions& o) {
                           snapshot_time_step(scene), 0, o.cycles);
       q.series = &series.back();
     }
+  const std::size_t first_native = series.size();
+  for (const OwnScene& s : own)
+    if (s.native && !o.snapshots.empty())
+      series.emplace_back(snapshot_files, o.snapshots, o.snapshot_every, s.scene.name + "-native", snapshot_time_step(s.scene), 0, o.cycles);
   in.runs = run_all(work, o);
+  // A scene no program runs: its picture from the native reference.
+  std::vector<Picture> native;
+  std::size_t next_series = first_native;
+  for (OwnScene& s : own) {
+    if (!s.native) continue;
+    SnapshotSeries* ss = o.snapshots.empty() ? nullptr : &series[next_series++];
+    const std::vector<Snapshot> snaps = native_snapshots(s, o.cycles, in.snapshot_cycles, ss);
+    if (snaps.empty()) continue;
+    const GasPicture g = render_gas(s.scene, snaps, fmt::format("{}: the native reference's points (no historical program runs it)", s.scene.name));
+    native.push_back({fmt::format("gas-{}.png", s.scene.name), g.png, g.width, g.height, figure_csv(snaps)});
+  }
   for (SnapshotSeries& s : series) s.finish();
 
   // The pictures, then the text that shows them.
   std::vector<Picture> pictures = figure1_pictures(in);
+  pictures.insert(pictures.end(), native.begin(), native.end());
   const std::vector<Picture> time = time_pictures(in);
   pictures.insert(pictures.end(), time.begin(), time.end());
   std::map<std::string, int> tangled;
@@ -179,7 +163,10 @@ ReportResult make_report(const ReportOptions& o) {
                             o.cycles, o.profile, fmt::join(programs, "; "), fmt::join(in.profiles, ", "), o.cycles));
   if (!own.empty()) {
     doc.paragraph("Scenes given with `--scene`, beside the report's own (their rows and pictures follow the report's):");
-    doc.list(own);
+    std::vector<std::string> notes;
+    for (const OwnScene& s : own) notes.push_back(s.note);
+    doc.list(notes);
+    for (const Picture& p : native) doc.figure(fmt::format("{}: the native reference's points at cycles {}", p.name, fmt::join(in.snapshot_cycles, ", ")), p.name);
   }
   machine_time_section(in, doc, result);
   inference_section(in, doc, result);

@@ -22,6 +22,7 @@
 #include "sim/programs/jacobian_program.hpp"
 #include "sim/programs/trace.hpp"
 #include "sim/report/document.hpp"
+#include "sim/simulation.hpp"
 #include "sim/report/figure_data.hpp"
 #include "sim/report/plot.hpp"
 #include "sim/report/sections.hpp"
@@ -262,6 +263,32 @@ TEST(Report, AScenesOwnGetsItsPicturesAndTheRefusalsAreSaid) {
   EXPECT_THROW(make_report(bad), InputError);
   fs::remove_all(dir);
   fs::remove_all(snaps);
+}
+
+// A scene no program takes (a Euclidean ranking): its picture from the native reference, and why.
+TEST(Report, ASceneNoProgramTakesIsDrawnFromTheNativeReference) {
+  const fs::path dir = scratch("native-own");
+  ReportOptions o;
+  o.out = dir.string();
+  o.cycles = 2;
+  o.profile = "maniac";
+  o.scenes = {"problem1"};
+  o.sets = {"name=euc", "neighbours.metric=euclidean"};
+  const ReportResult r = make_report(o);
+  EXPECT_NE(r.markdown.find("`euc` (problem1, with --set name=euc --set neighbours.metric=euclidean): no historical program runs it"),
+            std::string::npos);
+  EXPECT_NE(r.markdown.find("refuses it: the neighbour program does not do this: metric = euclidean"), std::string::npos);
+  EXPECT_NE(r.markdown.find("](gas-euc.png)"), std::string::npos);
+  EXPECT_FALSE(std::any_of(r.timing.begin(), r.timing.end(), [](const TimingRow& t) { return t.scene == "euc"; }));
+  // The picture's numbers are the native run's points.
+  const sim::Scene scene = sim::load_scene(sim::resolve_scene_path("problem1"), o.sets);
+  auto run = sim::make_simulation(scene);
+  run->step();
+  run->step();
+  const sim::State s = run->state();
+  const std::string csv = read_file((dir / "gas-euc.csv").string());
+  EXPECT_NE(csv.find(fmt::format("\n2,17,{},{},{},{}\n", s.x[17], s.y[17], s.vx[17], s.vy[17])), std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST(Report, AFailedRunLeavesNoFiles) {
