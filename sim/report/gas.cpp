@@ -16,13 +16,17 @@ namespace {
 using namespace maniac::sim;
 
 constexpr double kScale = 11;  // pixels a lattice spacing
+// A panel's longer side at most, so that a large vessel (the million-point
+// scene) still makes a picture a browser shows: its spacing drawn smaller.
+constexpr double kLargestPanel = 720;
 constexpr double kGap = 16, kMargin = 46, kTop = 62, kBarWidth = 110, kLegend = 44;
 
 struct Panel {
   double left, top;  // pixel origin of the vessel's upper-left corner
   const Scene* s;
-  double px(double x) const { return left + (x - s->left) * kScale; }
-  double py(double y) const { return top + (s->top - y) * kScale; }
+  double scale;  // pixels a lattice spacing
+  double px(double x) const { return left + (x - s->left) * scale; }
+  double py(double y) const { return top + (s->top - y) * scale; }
 };
 
 // The gas at the start: the flat surface and the triangle hanging below it.
@@ -78,7 +82,8 @@ double speed(const State& s, std::size_t i) { return std::hypot(s.vx[i], s.vy[i]
 GasPicture render_gas(const Scene& scene, const std::vector<Snapshot>& snaps, const std::string& title) {
   GasPicture out;
   out.title = title;
-  const double vw = (scene.right - scene.left) * kScale, vh = (scene.top - scene.bottom) * kScale;
+  const double scale = std::min(kScale, kLargestPanel / std::max(scene.right - scene.left, scene.top - scene.bottom));
+  const double vw = (scene.right - scene.left) * scale, vh = (scene.top - scene.bottom) * scale;
   const int n = std::max<int>(1, static_cast<int>(snaps.size()));
   // At least wide enough for the title and the legend; the panels are centred.
   const double panels = n * vw + (n - 1) * kGap;
@@ -101,7 +106,7 @@ GasPicture render_gas(const Scene& scene, const std::vector<Snapshot>& snaps, co
   text(cr, title, out.width / 2.0, 10, 0.5, 0, 15);
   for (int k = 0; k < n && k < static_cast<int>(snaps.size()); ++k) {
     const Snapshot& s = snaps[static_cast<std::size_t>(k)];
-    const Panel p{x0 + k * (vw + kGap), kTop, &scene};
+    const Panel p{x0 + k * (vw + kGap), kTop, &scene, scale};
     cairo_set_source_rgb(cr, 0, 0, 0);
     text(cr, fmt::format("cycle {}", s.cycle), p.left + vw / 2, kTop - 30, 0.5, 0, 13);
     if (!s.note.empty()) text(cr, "(the last whole sweep)", p.left + vw / 2, kTop - 9, 0.5, 0.5, 10);
@@ -113,7 +118,7 @@ GasPicture render_gas(const Scene& scene, const std::vector<Snapshot>& snaps, co
     if (jr) out.tangled_cells += mesh(cr, p, g, jr->cells(), s.state);
     outline(cr, p, scene);
     for (std::size_t i = 0; i < s.state.size(); ++i) {
-      cairo_arc(cr, p.px(s.state.x[i]), p.py(s.state.y[i]), 2.7, 0, 2 * M_PI);
+      cairo_arc(cr, p.px(s.state.x[i]), p.py(s.state.y[i]), std::clamp(0.245 * scale, 0.4, 2.7), 0, 2 * M_PI);  // 2.7 px at 11 px a spacing
       set(cr, ramp(speed(s.state, i) / top_speed));
       cairo_fill_preserve(cr);
       cairo_set_source_rgba(cr, 0, 0, 0, 0.55);
