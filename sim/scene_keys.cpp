@@ -89,7 +89,6 @@ std::string option_list(const Options<E>& options) {
 template <auto... M>
 SceneKey choice(const char* name, const char* range, const char* meaning,
                 const Options<std::remove_cvref_t<decltype(field<M...>(std::declval<Scene&>()))>>& options) {
-  using E = std::remove_cvref_t<decltype(field<M...>(std::declval<Scene&>()))>;
   SceneKey k{name, "one of " + option_list(options), "", range, meaning, "", {}, {}};
   k.read = [options](const SceneKey& key, const toml::node& n, Scene& s, const NodePlace& at) {
     if (const auto* str = n.as_string())
@@ -105,7 +104,6 @@ SceneKey choice(const char* name, const char* range, const char* meaning,
       if (o.second == field<M...>(s)) return fmt::format("\"{}\"", o.first);
     return std::string("?");
   };
-  (void)sizeof(E);
   return k;
 }
 
