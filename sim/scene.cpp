@@ -13,11 +13,11 @@
 #include <sstream>
 #include <utility>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/input_limits.hpp"
-#include "emulator/toml_file.hpp"
-#include "emulator/home.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/input_limits.hpp"
+#include "emulator/files/toml_file.hpp"
+#include "emulator/files/home.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/scene_keys.hpp"
 
 namespace maniac::sim {

@@ -11,7 +11,7 @@
 #include <toml++/toml.h>
 #include <vector>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/scene.hpp"
 
 namespace maniac::sim {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "emulator/outputs.hpp"
+#include "emulator/files/outputs.hpp"
 #include "sim/scene.hpp"
 #include "sim/state.hpp"
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/simulation.hpp"
 
 namespace maniac::report {

@@ -16,9 +16,9 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/home.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/home.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/programs/jacobian_program.hpp"
 #include "sim/programs/trace.hpp"
 #include "sim/report/document.hpp"

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/home.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/home.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/scene.hpp"
 #include "sim/scene_keys.hpp"
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/cli.hpp"
 #include "sim/programs/program.hpp"
 #include "sim/scene.hpp"
