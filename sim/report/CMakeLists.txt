@@ -3,6 +3,7 @@
 add_library(maniac_report STATIC
   canvas.cpp
   plot.cpp
+  figure_data.cpp
   gas.cpp
   document.cpp
   runs.cpp
@@ -11,6 +12,7 @@ add_library(maniac_report STATIC
   sections_gas.cpp
   sections_inference.cpp
   robustness.cpp
+  own_scenes.cpp
   report.cpp
   cli.cpp
 )

@@ -1,8 +1,11 @@
 #include "sim/report/report.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <atomic>
+#include <deque>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -13,7 +16,12 @@
 #include "emulator/files/atomic_file.hpp"
 #include "emulator/files/outputs.hpp"
 #include "emulator/orders.hpp"
+#include "emulator/files/input_error.hpp"
 #include "emulator/profile.hpp"
+#include "sim/snapshots.hpp"
+#include "sim/report/figure_data.hpp"
+#include "sim/report/gas.hpp"
+#include "sim/report/own_scenes.hpp"
 #include "sim/report/robustness.hpp"
 #include "sim/report/sections.hpp"
 
@@ -102,10 +110,41 @@ ReportResult make_report(const ReportOptions& o) {
         if (p == in.profiles.front()) q.snapshot_cycles = in.snapshot_cycles;
         work.push_back(q);
       }
+  std::vector<OwnScene> own = own_scene_runs(o, in.profiles, in.snapshot_cycles, work);
+  // A snapshot series for each run under the first profile, its files checked before any run.
+  Outputs snapshot_files({o.out});
+  std::deque<SnapshotSeries> series;
+  if (!o.snapshots.empty() && std::filesystem::path(o.snapshots).lexically_normal() == std::filesystem::path(o.out).lexically_normal())
+    throw std::runtime_error("cannot write the snapshots to " + o.snapshots + ": it is the report's folder, which is replaced whole (expected another folder)");
+  if (!o.snapshots.empty())
+    for (RunRequest& q : work) {
+      if (q.profile != in.profiles.front()) continue;
+      const Scene scene = load_scene(resolve_scene_path(q.scene), q.sets);
+      series.emplace_back(snapshot_files, o.snapshots, o.snapshot_every, fmt::format("{}-{}-{}", scene.name, q.program, q.profile),
+                          snapshot_time_step(scene), 0, o.cycles);
+      q.series = &series.back();
+    }
+  const std::size_t first_native = series.size();
+  for (const OwnScene& s : own)
+    if (s.native && !o.snapshots.empty())
+      series.emplace_back(snapshot_files, o.snapshots, o.snapshot_every, s.scene.name + "-native", snapshot_time_step(s.scene), 0, o.cycles);
   in.runs = run_all(work, o);
+  // A scene no program runs: its picture from the native reference.
+  std::vector<Picture> native;
+  std::size_t next_series = first_native;
+  for (OwnScene& s : own) {
+    if (!s.native) continue;
+    SnapshotSeries* ss = o.snapshots.empty() ? nullptr : &series[next_series++];
+    const std::vector<Snapshot> snaps = native_snapshots(s, o.cycles, in.snapshot_cycles, ss);
+    if (snaps.empty()) continue;
+    const GasPicture g = render_gas(s.scene, {}, snaps, fmt::format("{}: the native reference's points (no historical program runs it)", s.scene.name));
+    native.push_back({fmt::format("gas-{}.png", s.scene.name), g.png, g.width, g.height, figure_csv(snaps)});
+  }
+  for (SnapshotSeries& s : series) s.finish();
 
   // The pictures, then the text that shows them.
   std::vector<Picture> pictures = figure1_pictures(in);
+  pictures.insert(pictures.end(), native.begin(), native.end());
   const std::vector<Picture> time = time_pictures(in);
   pictures.insert(pictures.end(), time.begin(), time.end());
   std::map<std::string, int> tangled;
@@ -122,6 +161,13 @@ ReportResult make_report(const ReportOptions& o) {
   doc.paragraph(fmt::format("Produced by `maniac reproduce --cycles {} --profile {}`: {}; each run on the emulator under each profile ({}) for "
                             "{} cycles, beside the native 40-bit model (word for word) and the double-precision reference.",
                             o.cycles, o.profile, fmt::join(programs, "; "), fmt::join(in.profiles, ", "), o.cycles));
+  if (!own.empty()) {
+    doc.paragraph("Scenes given with `--scene`, beside the report's own (their rows and pictures follow the report's):");
+    std::vector<std::string> notes;
+    for (const OwnScene& s : own) notes.push_back(s.note);
+    doc.list(notes);
+    for (const Picture& p : native) doc.figure(fmt::format("{}: the native reference's points at cycles {}", p.name, fmt::join(in.snapshot_cycles, ", ")), p.name);
+  }
   machine_time_section(in, doc, result);
   inference_section(in, doc, result);
   figure1_section(in, doc, pictures, result);
@@ -136,7 +182,8 @@ ReportResult make_report(const ReportOptions& o) {
   memory_section(in, doc);
   doc.heading(2, "Files");
   std::vector<std::string> listed = {"report.md, and report.html: the same, the pictures inline"};
-  for (const Picture& p : pictures) listed.push_back(fmt::format("[{}]({}) ({} x {})", p.name, p.name, p.width, p.height));
+  for (const Picture& p : pictures)
+    listed.push_back(fmt::format("[{}]({}) ({} x {}), its numbers [{}]({})", p.name, p.name, p.width, p.height, csv_name(p.name), csv_name(p.name)));
   doc.list(listed);
 
   std::map<std::string, std::string> by_name;
@@ -150,12 +197,15 @@ ReportResult make_report(const ReportOptions& o) {
   std::vector<std::pair<std::string, std::string>> files;
   for (const Picture& p : pictures) {
     files.emplace_back(p.name, p.png);
+    files.emplace_back(csv_name(p.name), p.csv);
     result.files.push_back(path(p.name));
+    result.files.push_back(path(csv_name(p.name)));
     result.images.push_back({p.name, p.width, p.height});
   }
   files.emplace_back("report.html", html);
   files.emplace_back("report.md", md);
   replace_folder(o.out, files);
+  snapshot_files.commit();
   result.files.insert(result.files.begin(), {path("report.md"), path("report.html")});
   result.markdown = md;
   return result;
