@@ -11,6 +11,7 @@ add_library(maniac_sim STATIC
   jacobian.cpp
   fixed40.cpp
   plan.cpp
+  surface.cpp
   diagnostics.cpp
   simulation.cpp
   checkpoint.cpp

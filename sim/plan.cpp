@@ -6,6 +6,7 @@
 
 #include "sim/cell_list.hpp"
 #include "sim/parallel.hpp"
+#include "sim/surface.hpp"
 
 namespace maniac::sim {
 
@@ -212,7 +213,14 @@ class EnergyProbe final : public Probe {
     double gravity = 0.0;
     for (std::size_t i = 0; i < s.size(); ++i) gravity -= s.mass * (r.scene.gravity_x * s.x[i] + r.scene.gravity_y * s.y[i]);
     const double pair = r.symmetric ? potential_energy(r.geometry, r.law, s, r.pairs) : potential_energy(r.geometry, r.law, s, r.chosen);
-    out.energy = out.e1 + out.e2 + pair + gravity;
+    // The whole gas's kinetic energy, also when E1 and E2 leave the surface points out.
+    double e1 = out.e1, e2 = out.e2;
+    if (!r.counted.empty()) {
+      double sx = 0, sy = 0;
+      for (std::size_t i = 0; i < s.size(); ++i) sx += s.vx[i] * s.vx[i], sy += s.vy[i] * s.vy[i];
+      e1 = 0.5 * s.mass * sx, e2 = 0.5 * s.mass * sy;
+    }
+    out.energy = e1 + e2 + pair + gravity;
   }
 };
 
@@ -229,6 +237,15 @@ class MomentumProbe final : public Probe {
     const double total = r.state.mass * static_cast<double>(r.state.size());
     out.e1_bulk = out.momentum_x * out.momentum_x / (2 * total);
     out.e2_bulk = out.momentum_y * out.momentum_y / (2 * total);
+    if (!r.counted.empty()) {
+      // The centre-of-mass parts of what E1 and E2 count: the counted points' own.
+      double cx = 0, cy = 0, n = 0;
+      for (std::size_t i = 0; i < r.state.size(); ++i)
+        if (r.counted[i]) cx += r.state.vx[i], cy += r.state.vy[i], n += 1;
+      const double m = r.state.mass * n;
+      out.e1_bulk = m > 0 ? (r.state.mass * cx) * (r.state.mass * cx) / (2 * m) : 0.0;
+      out.e2_bulk = m > 0 ? (r.state.mass * cy) * (r.state.mass * cy) / (2 * m) : 0.0;
+    }
     // The pair forces' impulse over a cycle (gravity's is external): zero
     // for forces equal and opposite. From the state alone, so a resumed run
     // records what an uninterrupted one does.
@@ -417,9 +434,18 @@ Record NeighbourPlan::record() {
   out.time = run_.time;
   const State& s = run_.state;
   double sx = 0, sy = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    sx += s.vx[i] * s.vx[i];
-    sy += s.vy[i] * s.vy[i];
+  if (run_.scene.free_surface == FreeSurface::None) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      sx += s.vx[i] * s.vx[i];
+      sy += s.vy[i] * s.vy[i];
+    }
+  } else {
+    counted_points(run_.scene, run_.geometry, s, run_.chosen, run_.counted);
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (run_.counted[i]) {
+        sx += s.vx[i] * s.vx[i];
+        sy += s.vy[i] * s.vy[i];
+      }
   }
   out.e1 = 0.5 * s.mass * sx;
   out.e2 = 0.5 * s.mass * sy;

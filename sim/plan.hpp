@@ -27,6 +27,7 @@ struct NeighbourRun {
   Interactions pairs;  // the symmetrised variants' lists
   bool symmetric = false;
   std::vector<double> x_at_choice, y_at_choice;  // for refresh = "moved"
+  std::vector<char> counted;  // free_surface = excluded: the points E1 and E2 count (sim/surface.hpp); else empty
   int cycle = 0;
   double time = 0.0;
   int bounces = 0;

@@ -191,6 +191,8 @@ void check_precision(Scene& s, const Location& loc) {
       throw InputError(loc, "the 40-bit model has no periodic walls", "mirror, reflect or open walls");
     if (s.walls.neighbours != WallNeighbours::Searched)
       throw InputError(loc, "the 40-bit model searches wall images like points", "walls.neighbours = \"searched\"");
+    if (s.free_surface != FreeSurface::None)
+      throw InputError(loc, "the 40-bit model counts every point in E1 and E2, as the program does", "gas.free_surface = \"none\"");
   }
   if (s.method == Method::Metropolis && s.precision != Precision::Double)
     throw InputError(loc, "the Metropolis method's reference runs in double precision (its 40-bit model is the program's)",
@@ -243,7 +245,7 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   const toml::table* gas = r.section("gas");
   if (gas)
     r.only(*gas, "gas", {"spacing", "surface", "top", "prominence_base", "prominence_height", "prominence_centre", "points",
-                         "velocity", "mass", "shift"});
+                         "velocity", "mass", "shift", "free_surface"});
   s.prominence_centre = s.axis();
   r.number(gas, "gas", "spacing", s.spacing);
   r.number(gas, "gas", "surface", s.surface);
@@ -255,6 +257,7 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   if (gas && gas->get("points")) s.expected_points_line = static_cast<int>(gas->get("points")->source().begin.line);
   r.pair(gas, "gas", "velocity", s.velocity_x, s.velocity_y);
   r.number(gas, "gas", "mass", s.mass);
+  r.choice(gas, "gas", "free_surface", s.free_surface, {{"none", FreeSurface::None}, {"excluded", FreeSurface::Excluded}});
   if (const toml::node* n = gas ? gas->get("shift") : nullptr) {
     const auto* arr = n->as_array();
     if (arr == nullptr) throw InputError(r.at(*n), "'gas.shift' is not an array", "[[point, dx, dy], ...]");

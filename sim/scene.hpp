@@ -51,6 +51,13 @@ enum class Diagnostic {
 // swap of neighbours at the first genuine difference of |dx| + |dy|.
 enum class WallNeighbours { Searched, Kept };
 
+// A reading of LA-1557's "special treatment" of "the points on the boundary
+// of the gas (with the vacuum)" (sim/surface.hpp says which points those are).
+// None: no treatment (the default; the surface points push and are pushed
+// like the rest). Excluded: the surface points are left out of E1 and E2 (and
+// so of E1/E2 and its centre-of-mass parts); the motion is the same.
+enum class FreeSurface { None, Excluded };
+
 struct Walls {
   WallModel left = WallModel::Mirror;
   WallModel right = WallModel::Mirror;
@@ -116,6 +123,7 @@ struct Scene {
   double velocity_x = 0.0, velocity_y = 0.0;
   double mass = 1.0;
   std::vector<PointShift> shifts;
+  FreeSurface free_surface = FreeSurface::None;
 
   double a = 1.0;
   double alpha = 1.0;

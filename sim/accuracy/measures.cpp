@@ -64,6 +64,7 @@ std::map<std::string, double> errors_against(const Trajectory& run, const Trajec
     e[fmt::format("centre_{}", c)] = std::max(std::fabs(a->f.cx - b->f.cx), std::fabs(a->f.cy - b->f.cy));
     e[fmt::format("moments_{}", c)] = std::fabs((a->f.sxx + a->f.syy) - (b->f.sxx + b->f.syy)) / (b->f.sxx + b->f.syy);
     e[fmt::format("front_{}", c)] = std::fabs(a->f.front - b->f.front);
+    if (!a->x.empty() && a->x.size() == b->x.size()) e[fmt::format("positions_{}", c)] = rms_gap(*a, *b);
   }
   if (all_ratios && !at.empty()) e["ratio_max"] = worst_ratio;
   if (!at.empty()) {

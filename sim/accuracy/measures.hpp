@@ -51,6 +51,7 @@ inline constexpr double kDivergenceGap = 0.1;
 //   centre_C     |c - c_ref| (the larger of x and y), spacings
 //   moments_C    |(sxx + syy) - ref| / ref
 //   front_C      |front - ref|, spacings
+//   positions_C  the rms position gap over points at base cycle C, spacings (absent without positions)
 //   energy_drift |(E(T) - E(0)) - (E_ref(T) - E_ref(0))| / |E_ref(0)|, T the last cycle of `at`
 //   divergence   the first sampled time where the rms position gap exceeds kDivergenceGap
 //                (the run's end when it never does; absent without positions)

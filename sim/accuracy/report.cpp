@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <iterator>
 #include <numeric>
 
 #include "emulator/atomic_file.hpp"
@@ -37,17 +38,34 @@ namespace {
 struct Measure {
   const char* key;    // e_<key> in the results
   const char* title;  // for people
+  const char* axis;   // the y axis
   const char* file;   // the diagram's name part
 };
 
+// At fixed flow time (cycle C of the base dt = 1/16 is t = C / 16), the
+// quantities a converged reference can be had for: positions and second
+// moments first; E1/E2 and the energy drift last, drawn only where their
+// reference converges (with the 1953 ranking it does not).
 const Measure kMeasures[] = {
-    {"ratio_36", "E1/E2 at cycle 36, relative error", "ratio36"},
-    {"ratio_max", "E1/E2, largest relative error at cycles 12, 24, 36, 100", "ratio"},
-    {"centre_36", "centre of mass at cycle 36, error (spacings)", "centre36"},
-    {"moments_36", "second moments at cycle 36, relative error", "moments36"},
-    {"front_36", "front position at cycle 36, error (spacings)", "front36"},
-    {"energy_drift", "energy drift to cycle 100, error against the reference's drift (relative)", "energy"},
+    {"positions_12", "positions at t = 0.75 (cycle 12), rms gap to the reference", "rms position gap (spacings)", "positions12"},
+    {"positions_36", "positions at t = 2.25 (cycle 36), rms gap to the reference", "rms position gap (spacings)", "positions36"},
+    {"moments_12", "second moments at t = 0.75, relative error", "relative error of sxx + syy", "moments12"},
+    {"moments_36", "second moments at t = 2.25, relative error", "relative error of sxx + syy", "moments36"},
+    {"centre_36", "centre of mass at t = 2.25, error", "error (spacings)", "centre36"},
+    {"front_36", "front position at t = 2.25, error", "error (spacings)", "front36"},
+    {"ratio_12", "E1/E2 at t = 0.75, relative error", "relative error of E1/E2", "ratio12"},
+    {"ratio_36", "E1/E2 at t = 2.25, relative error", "relative error of E1/E2", "ratio36"},
+    {"energy_drift", "energy drift to t = 6.25, error against the reference's drift", "relative error of the drift", "energy"},
 };
+
+// The reference of a point converged for measure `key` when its observed
+// Richardson order is at least 1: d(dt/64, dt/128) then bounds its own error.
+bool converged(const Result& r, const std::string& key) {
+  const double order = r.num("p_" + key);
+  return std::isfinite(order) && order >= 1;
+}
+
+std::string dt_text(double dt) { return fmt::format("1/{:.0f}", 1.0 / dt); }
 
 std::string today() {
   const std::time_t t = std::time(nullptr);
@@ -80,7 +98,10 @@ void write_report(const std::string& merged, const std::string& dir, const std::
   const std::string date = today();
 
   // The CSV behind every diagram.
-  const std::vector<std::string> cols = {"e_ratio_12", "e_ratio_24", "e_ratio_36", "e_ratio_100", "e_ratio_max", "e_centre_36",
+  const std::vector<std::string> cols = {"e_positions_12", "e_positions_36", "e_positions_100", "r_positions_12", "p_positions_12",
+                                         "r_positions_36", "p_positions_36", "e_moments_12", "r_moments_36", "p_moments_36",
+                                         "p_ratio_12", "p_ratio_36",
+                                         "e_ratio_12", "e_ratio_24", "e_ratio_36", "e_ratio_100", "e_ratio_max", "e_centre_36",
                                          "e_centre_100", "e_moments_36", "e_moments_100", "e_front_36", "e_front_100",
                                          "e_energy_drift", "e_divergence", "r_ratio_max", "p_ratio_max", "r_centre_36",
                                          "r_front_36", "ref_divergence", "v_ratio_36", "v_cy_36", "v_front_36", "v_moments_36"};
@@ -103,45 +124,67 @@ void write_report(const std::string& merged, const std::string& dir, const std::
     const auto pts = in_panel(rs, panel);
     if (pts.empty()) continue;
     md += fmt::format("## {}\n\n", panel_title(panel));
-    md += "| configuration | points | dt | run time (s) | E1/E2 err | centre err @36 | moments err @36 | front err @36 | energy drift err | "
-          "divergence time |\n|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const Result* r : pts)
-      md += fmt::format("| {} | {} | 1/{} | {} | {} | {} | {} | {} | {} | {} |\n", r->get("label"), r->num("points"),
-                        num(1.0 / r->num("dt"), "{:.0f}"), num(r->num("seconds"), "{:.4f}"), num(r->num("e_ratio_max")),
-                        num(r->num("e_centre_36")), num(r->num("e_moments_36")), num(r->num("e_front_36")),
-                        num(r->num("e_energy_drift")), r->get("stopped").empty() ? num(r->num("e_divergence"), "{:.3f}") : "stopped");
+    md += "| configuration | points | dt | run time (s) | positions @12 | positions @36 | moments @12 | moments @36 | centre @36 | "
+          "front @36 | E1/E2 @12 | E1/E2 @36 | energy drift | divergence time |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const Result* r : pts) {
+      std::string row = fmt::format("| {} | {} | 1/{} | {} ", r->get("label"), r->num("points"), num(1.0 / r->num("dt"), "{:.0f}"),
+                                    num(r->num("seconds"), "{:.4f}"));
+      // An error against a reference that has not converged is marked: it measures the reference as much as the run.
+      for (const char* k : {"positions_12", "positions_36", "moments_12", "moments_36", "centre_36", "front_36", "ratio_12", "ratio_36",
+                            "energy_drift"})
+        row += fmt::format("| {}{} ", num(r->num(std::string("e_") + k)), converged(*r, k) || !std::isfinite(r->num(std::string("e_") + k)) ? "" : " (n)");
+      md += row + fmt::format("| {} |\n", r->get("stopped").empty() ? num(r->num("e_divergence"), "{:.3f}") : "stopped");
+    }
+    md += "\n(n): the reference has not converged for that measure (Richardson order below 1, table below); not drawn.\n";
     // The reference's Richardson check (from any point measured against it).
     std::map<std::string, const Result*> refs;
     for (const Result* r : pts)
       if (!r->get("reference_rule").empty()) refs.emplace(r->get("reference_rule"), r);
-    md += "\nReferences (Richardson: d(dt/64, dt/128) bounds the reference's own error; observed order log2(d(dt/32, dt/64) / "
-          "d(dt/64, dt/128))):\n\n| reference rule | E1/E2: d, order | centre @36: d, order | front @36: d, order | own divergence time "
-          "(dt/64 against dt/128) |\n|---|---|---|---|---|\n";
-    for (const auto& [rule, r] : refs)
-      md += fmt::format("| `{}` | {}, {} | {}, {} | {}, {} | {} |\n", rule, num(r->num("r_ratio_max")), num(r->num("p_ratio_max"), "{:.2f}"),
-                        num(r->num("r_centre_36")), num(r->num("p_centre_36"), "{:.2f}"), num(r->num("r_front_36")),
-                        num(r->num("p_front_36"), "{:.2f}"), num(r->num("ref_divergence"), "{:.3f}"));
+    md += "\nReferences (Richardson: d = d(dt/64, dt/128) bounds the reference's own error when the observed order "
+          "log2(d(dt/32, dt/64) / d(dt/64, dt/128)) is at least 1; each cell is d, order):\n\n| reference rule |";
+    for (const Measure& m : kMeasures) md += fmt::format(" {} |", m.key);
+    md += " own divergence time (dt/64 against dt/128) |\n|---|";
+    for (std::size_t k = 0; k < std::size(kMeasures); ++k) md += "---|";
+    md += "---|\n";
+    for (const auto& [rule, r] : refs) {
+      md += fmt::format("| `{}` |", rule);
+      for (const Measure& m : kMeasures)
+        md += fmt::format(" {}, {}{} |", num(r->num(std::string("r_") + m.key)), num(r->num(std::string("p_") + m.key), "{:.2f}"),
+                          converged(*r, m.key) ? "" : " (n)");
+      md += fmt::format(" {} |\n", num(r->num("ref_divergence"), "{:.3f}"));
+    }
     md += "\n";
 
     for (const Measure& m : kMeasures) {
+      // Only the points whose reference converged for this measure.
       std::vector<double> secs, errs;
+      std::vector<std::string> left_out;
       for (const Result* r : pts) {
+        const double e = r->num(std::string("e_") + m.key);
+        const bool drawn = converged(*r, m.key) && std::isfinite(e);
+        if (!drawn && std::isfinite(e)) left_out.push_back(r->get("label"));
         secs.push_back(r->num("seconds"));
-        errs.push_back(r->num(std::string("e_") + m.key));
+        errs.push_back(drawn ? e : NAN);
       }
       const auto front = pareto_front(secs, errs);
+      const std::string png = fmt::format("wp-{}-{}.png", panel, m.file);
+      if (front.empty()) {
+        md += fmt::format("**{}**: not drawn; no reference converged for it ({} points left out).\n\n", m.title, left_out.size());
+        continue;
+      }
       Scatter plot;
       plot.title = fmt::format("{}: {}", panel == "rule" ? "Integration, arithmetic" : "Neighbour selection", m.title);
-      plot.x_label = "run time on this machine (CPU s)";
-      plot.y_label = m.title;
+      plot.x_label = "run time on this machine (CPU s); each point labelled with its dt";
+      plot.y_label = m.axis;
       std::size_t colour = 0;
       for (const auto& fam : families()) {
         if (panel != fam.panel) continue;
-        ScatterSeries s{fam.name, {}, {}, report::palette(colour++)};
+        ScatterSeries s{fam.name, {}, {}, report::palette(colour++), {}};
         for (std::size_t i = 0; i < pts.size(); ++i)
-          if (pts[i]->get("family") == fam.name) {
+          if (pts[i]->get("family") == fam.name && std::isfinite(errs[i])) {
             s.x.push_back(secs[i]);
             s.y.push_back(errs[i]);
+            s.labels.push_back(dt_text(pts[i]->num("dt")));
           }
         if (!s.x.empty()) plot.series.push_back(std::move(s));
       }
@@ -149,30 +192,33 @@ void write_report(const std::string& merged, const std::string& dir, const std::
         plot.front_x.push_back(secs[i]);
         plot.front_y.push_back(errs[i]);
       }
-      for (const auto& [rule, r] : refs) plot.floor_y.push_back(r->num(std::string("r_") + m.key));
+      for (const auto& [rule, r] : refs)
+        if (converged(*r, m.key)) plot.floor_y.push_back(r->num(std::string("r_") + m.key));
       plot.floor_label = "reference's own error (Richardson)";
-      const std::string png = fmt::format("wp-{}-{}.png", panel, m.file);
       write_file_atomically(dir + "/" + png, render_scatter_png(plot));
       md += fmt::format("**{}** (`{}`). Pareto front, from the fastest: ", m.title, png);
       std::string list;
       for (std::size_t i : front)
         list += (list.empty() ? "" : "; ") + fmt::format("{} ({} s, {})", pts[i]->get("label"), num(secs[i], "{:.4f}"), num(errs[i]));
-      md += list + ".\n\n";
+      md += list + ".";
+      if (!left_out.empty()) md += fmt::format(" Not drawn (reference not converged): {}.", fmt::join(left_out, ", "));
+      md += "\n\n";
     }
     // Divergence time: larger is better.
     Scatter div;
     div.title = fmt::format("{}: divergence time (rms position gap above {} spacing)", panel == "rule" ? "Integration, arithmetic" : "Neighbour selection", 0.1);
-    div.x_label = "run time on this machine (CPU s)";
+    div.x_label = "run time on this machine (CPU s); each point labelled with its dt";
     div.y_label = "time until positions leave the reference's";
     div.log_y = false;
     std::size_t colour = 0;
     for (const auto& fam : families()) {
       if (panel != fam.panel) continue;
-      ScatterSeries s{fam.name, {}, {}, report::palette(colour++)};
+      ScatterSeries s{fam.name, {}, {}, report::palette(colour++), {}};
       for (const Result* r : pts)
         if (r->get("family") == fam.name) {
           s.x.push_back(r->num("seconds"));
           s.y.push_back(r->num("e_divergence"));
+          s.labels.push_back(dt_text(r->num("dt")));
         }
       if (!s.x.empty()) div.series.push_back(std::move(s));
     }
@@ -202,7 +248,7 @@ void write_report(const std::string& merged, const std::string& dir, const std::
       const double d = std::fabs(a.num(keys[k]) - b.num(keys[k]));
       return (k == 0 || k == 3) ? d / std::fabs(b.num(keys[k])) : d;
     };
-    for (int k = 0; k < 4; ++k) plot.series.push_back({names[k], {}, {}, report::palette(static_cast<std::size_t>(k))});
+    for (int k = 0; k < 4; ++k) plot.series.push_back({names[k], {}, {}, report::palette(static_cast<std::size_t>(k)), {}});
     for (const Result* r : ns) {
       const double per_point = r->num("seconds") / (r->num("points") * r->num("steps")) * 1e6;
       std::string row = fmt::format("| {} | {} | {} | {} | {} ", r->num("points"), r->num("steps"), num(r->num("seconds"), "{:.3f}"),

@@ -101,11 +101,16 @@ std::string render_scatter_png(const Scatter& p) {
   cairo_set_font_size(cr, 12);
   cairo_move_to(cr, (left + right) / 2 - 60, p.height - 20);
   cairo_show_text(cr, p.x_label.c_str());
-  cairo_save(cr);
-  cairo_move_to(cr, 20, (top + bottom) / 2 + 80);
-  cairo_rotate(cr, -M_PI / 2);
-  cairo_show_text(cr, p.y_label.c_str());
-  cairo_restore(cr);
+  {
+    // Centred on the axis, whatever its length (a fixed offset cut long labels off at the top).
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, p.y_label.c_str(), &e);
+    cairo_save(cr);
+    cairo_move_to(cr, 20, (top + bottom) / 2 + e.x_advance / 2);
+    cairo_rotate(cr, -M_PI / 2);
+    cairo_show_text(cr, p.y_label.c_str());
+    cairo_restore(cr);
+  }
 
   cairo_save(cr);
   cairo_rectangle(cr, left, top, right - left, bottom - top);
@@ -153,6 +158,17 @@ std::string render_scatter_png(const Scatter& p) {
       cairo_fill(cr);
     }
   }
+  // Point labels after every marker, so no marker covers one; each to the
+  // upper right of its point, in its series' colour darkened.
+  cairo_set_font_size(cr, 11);
+  for (const auto& s : p.series)
+    for (std::size_t i = 0; i < s.x.size() && i < s.labels.size(); ++i) {
+      if (!usable(s.x[i], true) || !usable(s.y[i], p.log_y) || s.labels[i].empty()) continue;
+      cairo_set_source_rgb(cr, 0.6 * s.colour.r, 0.6 * s.colour.g, 0.6 * s.colour.b);
+      cairo_move_to(cr, X(s.x[i]) + 6, Y(s.y[i]) - 5);
+      cairo_show_text(cr, s.labels[i].c_str());
+    }
+  cairo_set_font_size(cr, 12);
   cairo_restore(cr);
 
   // Legend.

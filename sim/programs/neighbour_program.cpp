@@ -59,6 +59,7 @@ void check_scene(const Scene& s, const Geometry& g, std::size_t points) {
   if (s.neighbours != 8) refuse(s, fmt::format("{} neighbours", s.neighbours), "count = 8");
   if (s.candidates < 8 || s.candidates > 3 * M.cand_words) refuse(s, fmt::format("{} candidates", s.candidates), "8 to 51 candidates");
   if (s.refresh != Refresh::Never) refuse(s, "candidate refresh", "refresh = \"never\"");
+  if (s.free_surface != FreeSurface::None) refuse(s, "free_surface = excluded", "free_surface = \"none\" (the program sums every point)");
   if (g.periodic_x || g.periodic_y) refuse(s, "periodic walls", "mirror, reflect or open walls");
   if (g.image_count > M.max_images) refuse(s, "more than 9 images", "at most 4 mirror walls");
   // The keys are rounded to spacing * 2^-24: 9 places of a length, 3 of r^2,

@@ -55,6 +55,7 @@ void check_scene(const Scene& s, std::size_t points) {
   if (s.neighbours != 8) refuse(s, fmt::format("{} neighbours", s.neighbours), "count = 8");
   if (s.candidates != kCandidates) refuse(s, fmt::format("{} candidates", s.candidates), "candidates = 50");
   if (s.refresh != Refresh::Never) refuse(s, "candidate refresh", "refresh = \"never\"");
+  if (s.free_surface != FreeSurface::None) refuse(s, "free_surface = excluded", "free_surface = \"none\" (the program sums every point)");
   if (s.integrator != Integrator::Leapfrog) refuse(s, "integrator = \"euler\"", "integrator = \"leapfrog\"");
   const Geometry g = make_geometry(s);
   if (std::lround(std::log2(g.length_quantum) + kFractionBits - 6) != 9)

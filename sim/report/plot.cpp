@@ -12,6 +12,11 @@ namespace maniac::report {
 
 namespace {
 
+constexpr double kShadeAlpha = 0.22;  // a band's fill: the lines over it stay readable
+constexpr double kDot = 3.0;          // a marker's radius
+
+}  // namespace
+
 std::string tick_label(double v, double step) {
   if (std::fabs(v) < step * 1e-6) return "0";
   // Very small or very large ticks in powers of ten: fixed notation would
@@ -20,9 +25,14 @@ std::string tick_label(double v, double step) {
     const int digits = std::max(1, static_cast<int>(std::floor(std::log10(std::fabs(v)) + 1e-9) - std::floor(std::log10(step) + 1e-9)) + 1);
     return fmt::format("{:.{}g}", v, std::min(digits, 6));
   }
-  const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  // As many decimals as the step needs to be exact (a step of 0.25 has two:
+  // with one, the ticks 0.25 and 0.75 were labelled "0.2" and "0.8").
+  int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  while (decimals < 6 && std::fabs(step * std::pow(10.0, decimals) - std::round(step * std::pow(10.0, decimals))) > 1e-6) ++decimals;
   return fmt::format("{:.{}f}", v, decimals);
 }
+
+namespace {
 
 struct Frame {
   double left, top, right, bottom;  // the plot area in pixels
@@ -68,9 +78,12 @@ void draw_axes(cairo_t* cr, const Frame& f, const Ticks& xt, const Ticks& yt, co
   if (!y_label.empty()) text(cr, y_label, 16, (f.top + f.bottom) / 2, 0.5, 0, 13, -M_PI / 2);
 }
 
+// How a legend entry shows its series.
+enum class Key { Line, Dashed, Dots, Box, Shade };
+
 // The legend's box ends at x (its right edge), or starts at `left` when x < 0.
-void legend(cairo_t* cr, double x, double y, const std::vector<std::pair<std::string, Colour>>& entries,
-            const std::vector<bool>& dashed, bool boxes, double left = 0) {
+void legend(cairo_t* cr, double x, double y, const std::vector<std::pair<std::string, Colour>>& entries, const std::vector<Key>& keys,
+            double left = 0) {
   cairo_set_font_size(cr, 12);
   double width = 0;
   for (const auto& [label, c] : entries) {
@@ -89,12 +102,23 @@ void legend(cairo_t* cr, double x, double y, const std::vector<std::pair<std::st
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const double cy = y + 4 + row * (static_cast<double>(i) + 0.5);
     set(cr, entries[i].second);
-    if (boxes) {
+    const Key key = keys[i];
+    if (key == Key::Box) {
       cairo_rectangle(cr, x - w + 8, cy - 6, 22, 12);
       cairo_fill(cr);
+    } else if (key == Key::Shade) {
+      const Colour c = entries[i].second;
+      cairo_set_source_rgba(cr, c.r, c.g, c.b, kShadeAlpha);
+      cairo_rectangle(cr, x - w + 8, cy - 6, 22, 12);
+      cairo_fill(cr);
+    } else if (key == Key::Dots) {
+      for (double dx : {11.0, 19.0, 27.0}) {
+        cairo_arc(cr, x - w + dx, cy, kDot, 0, 2 * M_PI);
+        cairo_fill(cr);
+      }
     } else {
       const double dash[] = {6, 4};
-      cairo_set_dash(cr, dash, i < dashed.size() && dashed[i] ? 2 : 0, 0);
+      cairo_set_dash(cr, dash, key == Key::Dashed ? 2 : 0, 0);
       cairo_set_line_width(cr, 2);
       cairo_move_to(cr, x - w + 8, cy);
       cairo_line_to(cr, x - w + 30, cy);
@@ -128,6 +152,7 @@ std::string render_png(const LinePlot& plot_in) {
   if (plot.log_y)
     for (Series& se : plot.series)
       for (double& y : se.y) y = y > 0 ? std::log10(y) : std::numeric_limits<double>::quiet_NaN();
+  if (plot.log_y) plot.shades.clear();  // bands are drawn on linear axes only
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const Series& s : plot.series)
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -135,7 +160,14 @@ std::string render_png(const LinePlot& plot_in) {
       x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]);
       y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
     }
+  for (const Shade& sh : plot.shades)
+    for (std::size_t i = 0; i < sh.x.size() && i < sh.low.size() && i < sh.high.size(); ++i) {
+      if (!std::isfinite(sh.low[i]) || !std::isfinite(sh.high[i])) continue;
+      x0 = std::min(x0, sh.x[i]), x1 = std::max(x1, sh.x[i]);
+      y0 = std::min(y0, sh.low[i]), y1 = std::max(y1, sh.high[i]);
+    }
   if (!std::isfinite(x0)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  if (plot.y_max > 0 && !plot.log_y) y1 = std::min(y1, plot.y_max), y0 = std::min(y0, plot.y_max);
   if (x1 <= x0) x1 = x0 + 1;
   if (y1 <= y0) y1 = y0 + 1;
   const Ticks xt = labelled(nice_ticks(x0, x1));
@@ -155,15 +187,62 @@ std::string render_png(const LinePlot& plot_in) {
   }
   Canvas s(plot.width, plot.height);
   cairo_t* cr = s.cr();
-  const Frame f{70, 40, plot.width - 20.0, plot.height - 50.0, x0, x1, ylo, yhi};
+  const bool x2 = plot.x2_per_x > 0;
+  const Frame f{70, x2 ? 76.0 : 40.0, plot.width - 20.0, plot.height - 50.0, x0, x1, ylo, yhi};
   draw_axes(cr, f, xt, yt, plot.title, plot.x_label, plot.y_label);
+  if (x2) {
+    // The second axis: its own nice ticks, placed where x = x2 / x2_per_x.
+    const Ticks t2 = labelled(nice_ticks(x0 * plot.x2_per_x, x1 * plot.x2_per_x));
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1);
+    for (const auto& [v, label] : t2) {
+      const double px = std::round(f.px(v / plot.x2_per_x)) + 0.5;
+      if (px < f.left - 1 || px > f.right + 1) continue;
+      cairo_move_to(cr, px, f.top);
+      cairo_line_to(cr, px, f.top - 5);
+      cairo_stroke(cr);
+      text(cr, label, px, f.top - 7, 0.5, 1, 12);
+    }
+    text(cr, plot.x2_label, (f.left + f.right) / 2, f.top - 24, 0.5, 1, 13);
+  }
   cairo_save(cr);
   cairo_rectangle(cr, f.left, f.top, f.right - f.left, f.bottom - f.top);
   cairo_clip(cr);
   std::vector<std::pair<std::string, Colour>> entries;
-  std::vector<bool> dashed;
+  std::vector<Key> keys;
+  for (const Shade& sh : plot.shades) {
+    cairo_set_source_rgba(cr, sh.colour.r, sh.colour.g, sh.colour.b, kShadeAlpha);
+    // Each stretch of finite bounds is one polygon: along the top, back along the bottom.
+    std::size_t i = 0;
+    const std::size_t n = std::min({sh.x.size(), sh.low.size(), sh.high.size()});
+    while (i < n) {
+      while (i < n && !(std::isfinite(sh.low[i]) && std::isfinite(sh.high[i]))) ++i;
+      std::size_t j = i;
+      while (j < n && std::isfinite(sh.low[j]) && std::isfinite(sh.high[j])) ++j;
+      if (j > i) {
+        cairo_move_to(cr, f.px(sh.x[i]), f.py(sh.high[i]));
+        for (std::size_t k = i + 1; k < j; ++k) cairo_line_to(cr, f.px(sh.x[k]), f.py(sh.high[k]));
+        for (std::size_t k = j; k-- > i;) cairo_line_to(cr, f.px(sh.x[k]), f.py(sh.low[k]));
+        cairo_close_path(cr);
+        cairo_fill(cr);
+      }
+      i = j;
+    }
+    entries.emplace_back(sh.label, sh.colour);
+    keys.push_back(Key::Shade);
+  }
   for (const Series& se : plot.series) {
     set(cr, se.colour);
+    if (se.markers) {
+      for (std::size_t i = 0; i < se.x.size() && i < se.y.size(); ++i) {
+        if (!std::isfinite(se.y[i])) continue;
+        cairo_arc(cr, f.px(se.x[i]), f.py(se.y[i]), kDot, 0, 2 * M_PI);
+        cairo_fill(cr);
+      }
+      entries.emplace_back(se.label, se.colour);
+      keys.push_back(Key::Dots);
+      continue;
+    }
     cairo_set_line_width(cr, 2);
     const double dash[] = {6, 4};
     cairo_set_dash(cr, dash, se.dashed ? 2 : 0, 0);
@@ -183,10 +262,10 @@ std::string render_png(const LinePlot& plot_in) {
     cairo_stroke(cr);
     cairo_set_dash(cr, dash, 0, 0);
     entries.emplace_back(se.label, se.colour);
-    dashed.push_back(se.dashed);
+    keys.push_back(se.dashed ? Key::Dashed : Key::Line);
   }
   cairo_restore(cr);
-  if (!entries.empty()) legend(cr, plot.legend_left ? -1 : f.right - 8, f.top + 8, entries, dashed, false, f.left + 8);
+  if (!entries.empty()) legend(cr, plot.legend_left ? -1 : f.right - 8, f.top + 8, entries, keys, f.left + 8);
   return s.png();
 }
 
@@ -254,7 +333,7 @@ std::string render_png(const StackedBars& chart) {
   }
   std::vector<std::pair<std::string, Colour>> entries;
   for (std::size_t k = 0; k < chart.segments.size(); ++k) entries.emplace_back(chart.segments[k], palette(k));
-  if (!entries.empty()) legend(cr, chart.width - 10.0, f.top, entries, {}, true);
+  if (!entries.empty()) legend(cr, chart.width - 10.0, f.top, entries, std::vector<Key>(entries.size(), Key::Box));
   if (!chart.reference_label.empty()) {
     const double dash[] = {5, 3};
     const double y = f.top + 18.0 * static_cast<double>(entries.size()) + 30;

@@ -104,8 +104,14 @@ ReportResult make_report(const ReportOptions& o) {
       }
   in.runs = run_all(work, o);
 
+  // The robustness study (reduced) first: Figure 1 draws its band.
+  RobustnessOptions ro;
+  ro.threads = std::max(1, o.jobs);
+  ro.command = "maniac reproduce (reduced; maniac bench robustness for the full study)";
+  const Robustness robustness = study_robustness(ro);
+
   // The pictures, then the text that shows them.
-  std::vector<Picture> pictures = figure1_pictures(in);
+  std::vector<Picture> pictures = figure1_pictures(in, robustness);
   const std::vector<Picture> time = time_pictures(in);
   pictures.insert(pictures.end(), time.begin(), time.end());
   std::map<std::string, int> tangled;
@@ -124,19 +130,15 @@ ReportResult make_report(const ReportOptions& o) {
                             o.cycles, o.profile, fmt::join(programs, "; "), fmt::join(in.profiles, ", "), o.cycles));
   machine_time_section(in, doc, result);
   inference_section(in, doc, result);
-  figure1_section(in, doc, pictures, result);
-  {
-    RobustnessOptions ro;
-    ro.threads = std::max(1, o.jobs);
-    ro.command = "maniac reproduce (reduced; maniac bench robustness for the full study)";
-    robustness_section(study_robustness(ro), doc);
-  }
+  figure1_section(in, doc, pictures, robustness, result);
+  robustness_section(robustness, doc);
   gas_section(in, doc, tangled);
   comparison_section(in, doc, result);
   memory_section(in, doc);
   doc.heading(2, "Files");
   std::vector<std::string> listed = {"report.md, and report.html: the same, the pictures inline"};
-  for (const Picture& p : pictures) listed.push_back(fmt::format("[{}]({}) ({} x {})", p.name, p.name, p.width, p.height));
+  for (const Picture& p : pictures)
+    listed.push_back(p.width > 0 ? fmt::format("[{}]({}) ({} x {})", p.name, p.name, p.width, p.height) : fmt::format("[{}]({})", p.name, p.name));
   doc.list(listed);
 
   std::map<std::string, std::string> by_name;
@@ -151,7 +153,7 @@ ReportResult make_report(const ReportOptions& o) {
   for (const Picture& p : pictures) {
     files.emplace_back(p.name, p.png);
     result.files.push_back(path(p.name));
-    result.images.push_back({p.name, p.width, p.height});
+    if (p.width > 0) result.images.push_back({p.name, p.width, p.height});
   }
   files.emplace_back("report.html", html);
   files.emplace_back("report.md", md);

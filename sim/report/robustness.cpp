@@ -39,8 +39,8 @@ double ratio_of(double e1, double e2) { return e2 > 0 ? e1 / e2 : kNaN; }
 }  // namespace
 
 std::string Reading::label() const {
-  return fmt::format("dt {}, {} walls, ranking {}, {} candidates, floor {}, wall images {}", dt_name(dt), walls, ranking, candidates,
-                     floor, boundary);
+  return fmt::format("dt {}, {} walls, ranking {}, {} candidates, floor {}, wall images {}, free surface {}", dt_name(dt), walls, ranking,
+                     candidates, floor, boundary, surface);
 }
 
 sim::Scene Reading::scene(const sim::Scene& base) const {
@@ -57,6 +57,7 @@ sim::Scene Reading::scene(const sim::Scene& base) const {
   }
   s.refresh = candidates == "moved" ? sim::Refresh::Moved : sim::Refresh::Never;
   s.walls.neighbours = boundary == "kept" ? sim::WallNeighbours::Kept : sim::WallNeighbours::Searched;
+  s.free_surface = surface == "excluded" ? sim::FreeSurface::Excluded : sim::FreeSurface::None;
   s.record.clear();  // E1 and E2 are always there; the centre-of-mass parts come from the state
   s.precision = sim::Precision::Double;
   return s;
@@ -74,17 +75,15 @@ bool run_problem(const sim::Scene& scene, double flow_time, std::vector<double>&
     sim::NeighbourPlan plan(scene);
     for (int c = 1; c <= cycles; ++c) {
       plan.step();
+      // E1 and E2 as the scene's reading counts them (every point, or those off the free surface).
+      const sim::Record rec = plan.record();
       const sim::State& s = plan.run().state;
-      double e1 = 0, e2 = 0, px = 0, py = 0, mass = 0;
-      for (std::size_t i = 0; i < s.size(); ++i) {
-        e1 += s.vx[i] * s.vx[i];
-        e2 += s.vy[i] * s.vy[i];
-        px += s.vx[i];
-        py += s.vy[i];
-        mass += 1;
-      }
-      const double m = scene.mass;
-      e1 *= 0.5 * m, e2 *= 0.5 * m, px *= m, py *= m, mass *= m;
+      const std::vector<char>& counted = plan.run().counted;
+      double px = 0, py = 0, mass = 0;
+      for (std::size_t i = 0; i < s.size(); ++i)
+        if (counted.empty() || counted[i]) px += s.vx[i], py += s.vy[i], mass += 1;
+      const double m = scene.mass, e1 = rec.e1, e2 = rec.e2;
+      px *= m, py *= m, mass *= m;
       if (!std::isfinite(e1) || !std::isfinite(e2)) {
         error = fmt::format("the motion became infinite at cycle {}", c);
         return false;
@@ -92,7 +91,7 @@ bool run_problem(const sim::Scene& scene, double flow_time, std::vector<double>&
       positive = positive && e1 > 0;
       if (c % every == 0) {
         ratio.push_back(ratio_of(e1, e2));
-        internal.push_back(ratio_of(e1 - px * px / (2 * mass), e2 - py * py / (2 * mass)));
+        internal.push_back(mass > 0 ? ratio_of(e1 - px * px / (2 * mass), e2 - py * py / (2 * mass)) : kNaN);
       }
     }
   } catch (const std::exception& e) {
@@ -112,6 +111,15 @@ int turning_points(const std::vector<double>& r, int from, int to) {
     if (sign != 0) last_sign = sign;
   }
   return turns;
+}
+
+// The share of grid steps from t = 0.25 to 2.25 in which E1/E2 falls.
+double falling_share(const std::vector<double>& r) {
+  const int from = at(kEarly), to = at(kFigureEnd);
+  if (static_cast<int>(r.size()) <= to) return kNaN;
+  int falls = 0;
+  for (int i = from + 1; i <= to; ++i) falls += r[static_cast<std::size_t>(i)] < r[static_cast<std::size_t>(i - 1)];
+  return static_cast<double>(falls) / (to - from);
 }
 
 bool mostly_downward(const std::vector<double>& r) {
@@ -149,6 +157,14 @@ void evaluate(ReadingRun& run, double flow_time, bool positive1, bool positive2)
   // 4. Extremely regular over Figure 1's 36 cycles: problem 1's E1/E2 turns
   //    at most once on the grid (it falls, or rises then falls, without a wiggle).
   run.pass[3] = turning_points(r, 0, at(kFigureEnd)) <= 1;
+  // What each verdict rests on.
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const auto* series : {&run.ratio1, &run.ratio2})
+    for (double v : *series) smallest = std::min(smallest, v);
+  run.measure[0] = smallest;
+  run.measure[1] = std::min(falling_share(run.ratio1), falling_share(run.ratio2));
+  run.measure[2] = run.ratio_min > 0 ? run.at_end / run.ratio_min : kNaN;
+  run.measure[3] = turning_points(r, 0, at(kFigureEnd));
 }
 
 std::vector<Reading> readings(bool full) {
@@ -162,6 +178,7 @@ std::vector<Reading> readings(bool full) {
     out.push_back(base), out.back().candidates = "moved";
     out.push_back(base), out.back().floor = -30.5;
     out.push_back(base), out.back().boundary = "kept";
+    out.push_back(base), out.back().surface = "excluded";
     return out;
   }
   for (double dt : {1.0 / 64, 1.0 / 32, 1.0 / 16, 1.0 / 8})
@@ -169,12 +186,13 @@ std::vector<Reading> readings(bool full) {
       for (const char* k : {"max", "euclidean", "index", "r"})
         for (const char* c : {"fixed", "moved"})
           for (double f : {-17.5, -30.5})
-            for (const char* b : {"searched", "kept"}) {
-              const std::string walls = w;
-              if (walls == "side-only" && f != -17.5) continue;  // no floor: its depth is moot
-              if (walls == "reflect" && std::string(b) == "kept") continue;  // no images to keep
-              out.push_back({dt, w, k, c, f, b});
-            }
+            for (const char* b : {"searched", "kept"})
+              for (const char* fs : {"none", "excluded"}) {
+                const std::string walls = w;
+                if (walls == "side-only" && f != -17.5) continue;  // no floor: its depth is moot
+                if (walls == "reflect" && std::string(b) == "kept") continue;  // no images to keep
+                out.push_back({dt, w, k, c, f, b, fs});
+              }
   return out;
 }
 
@@ -191,6 +209,7 @@ const std::vector<Factor>& factors() {
       {"candidates", [](const Reading& r) { return r.candidates; }},
       {"floor", [](const Reading& r) { return r.walls == "side-only" ? std::string("none") : fmt::format("{}", r.floor); }},
       {"wall images", [](const Reading& r) { return r.walls == "reflect" ? std::string("none") : r.boundary; }},
+      {"free surface", [](const Reading& r) { return r.surface; }},
   };
   return f;
 }
@@ -241,16 +260,20 @@ Robustness study_robustness(const RobustnessOptions& o) {
   out.statements = {
       {"One expects the ratio to be positive from the start: sidewise motions ensue (the initial irregularity of the boundary).",
        "E1 > 0 at every cycle from cycle 1 on, problems 1 and 2 (a flat surface keeps E1 = 0 for 18 cycles under the default tie rule, "
-       "so this tests the prominence)"},
+       "so this tests the prominence)",
+       "smallest E1/E2 on the grid, either problem"},
       {"Later the motion is predominantly downward.",
        "E1/E2 < 1 at every grid time from t = 0.25 to 2.25, lower at 2.25 than at 0.25, and falling in at least two thirds of the grid "
-       "steps, problems 1 and 2"},
+       "steps, problems 1 and 2",
+       "share of falling grid steps, t = 0.25 to 2.25 (the smaller of the two problems)"},
       {"In problem 1 the ratio increases again and approaches a constant less than unity.",
        "problem 1's minimum of E1/E2 comes at least a tenth of the run (T/10) before its end; the last value is at least 10% above it "
-       "and below 1; over the last T/10 it changes less per grid step than on average from the minimum to T - T/10"},
+       "and below 1; over the last T/10 it changes less per grid step than on average from the minimum to T - T/10",
+       "problem 1's last E1/E2 over its minimum"},
       {"The time behaviour of the ratio was extremely regular (Figure 1, the first 36 cycles).",
        "measure of regularity: the number of turning points of problem 1's E1/E2 on the grid (every 1/8 of flow time) over t <= 2.25 "
-       "(Figure 1's 36 cycles at dt = 1/16); regular = at most one (it falls, or rises then falls, with no wiggle)"},
+       "(Figure 1's 36 cycles at dt = 1/16); regular = at most one (it falls, or rises then falls, with no wiggle)",
+       "turning points of problem 1's E1/E2 to t = 2.25"},
   };
   const sim::Scene p1 = sim::load_scene(home_path("sim/scenes/problem1.toml"));
   const sim::Scene p2 = sim::load_scene(home_path("sim/scenes/problem2.toml"));
@@ -308,14 +331,18 @@ void robustness_section(const Robustness& r, Document& doc) {
       "E1/E2 sampled every {} of flow time){}. L1 is the 1953 ranking by |dx| + |dy| with the tie rule named; "
       "walls: mirror (all four), reflect (backstops only), side-only (mirror sides, no floor or lid); candidates: fixed "
       "(1953) or moved (re-chosen when a point has moved half a spacing); wall images: searched like points or kept "
-      "(walls.neighbours, a reading of the report's special treatment of wall points).",
+      "(walls.neighbours, a reading of the report's special treatment of wall points); free surface: none (every point counted) or "
+      "excluded (the points whose eight leave a half-plane about them empty are left out of E1 and E2: gas.free_surface, a reading "
+      "of its special treatment of the points on the boundary of the gas).",
       r.runs.size(), r.flow_time, kGridDt, r.command.empty() ? "" : fmt::format(" (`{}`)", r.command)));
   doc.heading(3, "Robust findings");
   doc.table({"quantity", "median", "range over the readings", "the factor that moves it most"}, "lrrl");
   for (const Finding& f : r.findings)
     doc.row({f.quantity, fmt::format("{:.3g}", f.median), fmt::format("{:.3g} to {:.3g}", f.low, f.high), f.spread.empty() ? "-" : f.spread});
   doc.heading(3, "Verdicts");
-  doc.table({"statement", "criterion", "readings passing", "where it holds (every reading with that value passes)"}, "llrl");
+  doc.table({"statement", "criterion", "readings passing", "where it holds (every reading with that value passes)",
+             "measured: range over the readings (the default reading)"},
+            "llrll");
   for (std::size_t s = 0; s < r.statements.size(); ++s) {
     std::string holds;
     for (const FactorShares& f : r.factors)
@@ -323,9 +350,18 @@ void robustness_section(const Robustness& r, Document& doc) {
         if (f.shares[v][s].total > 0 && f.shares[v][s].pass == f.shares[v][s].total)
           holds += fmt::format("{}{} {}", holds.empty() ? "" : "; ", f.factor, f.values[v]);
     if (r.overall[s].pass == r.overall[s].total) holds = "every reading";
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo, base = kNaN;
+    for (const ReadingRun& run : r.runs) {
+      if (!run.error.empty() || !std::isfinite(run.measure[s])) continue;
+      lo = std::min(lo, run.measure[s]), hi = std::max(hi, run.measure[s]);
+      if (run.reading.label() == Reading{}.label()) base = run.measure[s];
+    }
+    const std::string range = lo <= hi ? fmt::format("{}: {:.3g} to {:.3g}{}", r.statements[s].measure, lo, hi,
+                                                     std::isfinite(base) ? fmt::format(" ({:.3g})", base) : std::string())
+                                       : "-";
     doc.row({r.statements[s].text, r.statements[s].criterion,
              fmt::format("{} of {} ({:.0f} %)", r.overall[s].pass, r.overall[s].total, 100 * r.overall[s].fraction()),
-             holds.empty() ? "no value of any factor" : holds});
+             holds.empty() ? "no value of any factor" : holds, range});
   }
   doc.heading(3, "Share passing, by factor");
   std::vector<std::string> head = {"factor", "value", "readings"};

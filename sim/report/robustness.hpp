@@ -1,7 +1,7 @@
 // How far LA-1557's statements about E1/E2 depend on what the report leaves
 // open: each statement evaluated on problems 1 and 2 under every plausible
 // reading of the method (time step, walls, ranking, candidates, floor depth,
-// the walls' "special treatment"), in double precision, over the same flow
+// the "special treatment" of the walls and the free surface), in double precision, over the same flow
 // time. Plain data, and its Markdown.
 #pragma once
 
@@ -21,6 +21,7 @@ struct Reading {
   std::string candidates = "fixed";  // fixed (1953) | moved (re-chosen when a point has moved half a spacing)
   double floor = -17.5;              // the floor's height (the surface is at -0.5)
   std::string boundary = "searched"; // walls.neighbours: searched | kept
+  std::string surface = "none";      // gas.free_surface: none | excluded (the surface points left out of E1 and E2)
   std::string label() const;
   sim::Scene scene(const sim::Scene& base) const;  // base: problem1 or problem2 as read
 };
@@ -36,6 +37,7 @@ struct ReadingRun {
   std::vector<double> internal1, internal2;   // the same without the centre-of-mass motion
   std::string error;                          // a run that blew up: why (it then counts as failing every statement)
   bool pass[4] = {false, false, false, false};  // the statements, in Robustness::statements order
+  double measure[4] = {0, 0, 0, 0};             // each statement's measured quantity (Statement::measure)
   double t_min = 0, ratio_min = 0;            // problem 1's minimum of E1/E2
   double at_36 = 0, at_end = 0;               // problem 1's E1/E2 at t = 2.25 (36 cycles of dt = 1/16) and at the end
 };
@@ -43,6 +45,7 @@ struct ReadingRun {
 struct Statement {
   std::string text;       // LA-1557's words, shortened
   std::string criterion;  // what is tested
+  std::string measure;    // the quantity behind the verdict, whose range the verdicts table gives
 };
 
 // A share of readings: how many pass of how many.

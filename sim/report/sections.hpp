@@ -9,11 +9,12 @@
 
 #include "sim/report/document.hpp"
 #include "sim/report/report.hpp"
+#include "sim/report/robustness.hpp"
 #include "sim/report/runs.hpp"
 
 namespace maniac::report {
 
-// A picture made for the report: its file name and PNG bytes.
+// A picture made for the report: its file name and PNG bytes (width 0: a data file beside the pictures).
 struct Picture {
   std::string name, png;
   int width = 0, height = 0;
@@ -41,8 +42,11 @@ void inference_section(const ReportInput& in, Document& doc, ReportResult& resul
 
 // ---- sections_gas.cpp ----
 std::vector<Figure1Row> figure1_rows(const Run& problem1, const Run& problem2, int cycles);
-std::vector<Picture> figure1_pictures(const ReportInput& in);
-void figure1_section(const ReportInput& in, Document& doc, const std::vector<Picture>& pictures, ReportResult& result);
+// Figure 1 with the band over the robustness study's readings, and its CSV
+// (a Picture of width 0: a data file, not an image).
+std::vector<Picture> figure1_pictures(const ReportInput& in, const Robustness& robustness);
+void figure1_section(const ReportInput& in, Document& doc, const std::vector<Picture>& pictures, const Robustness& robustness,
+                     ReportResult& result);
 // The gas of every scene (its first program's run), the neighbour changes and the deviation from double.
 std::vector<Picture> gas_pictures(const ReportInput& in, std::map<std::string, int>& tangled_cells);
 void gas_section(const ReportInput& in, Document& doc, const std::map<std::string, int>& tangled_cells);

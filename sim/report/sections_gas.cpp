@@ -7,6 +7,7 @@
 
 #include "sim/report/gas.hpp"
 #include "sim/report/plot.hpp"
+#include "sim/report/robustness.hpp"
 #include "sim/report/sections.hpp"
 #include "sim/report/statements.hpp"
 
@@ -58,24 +59,86 @@ std::vector<Figure1Row> figure1_rows(const Run& p1, const Run& p2, int cycles) {
   return out;
 }
 
-std::vector<Picture> figure1_pictures(const ReportInput& in) {
+namespace {
+
+std::string step_name(double dt) {
+  const double inverse = 1.0 / dt;
+  return std::fabs(inverse - std::round(inverse)) < 1e-9 ? fmt::format("1/{}", std::lround(inverse)) : fmt::format("{}", dt);
+}
+
+// Figure 1's band: E1/E2 of problem k over every reading of the robustness
+// study that ran (the grid of flow time), as cycles of the report's run.
+Shade figure1_shade(const Robustness& rob, int problem, double dt, int limit, Colour colour) {
+  const Band b = ratio_band(rob, problem);
+  Shade sh;
+  sh.label = fmt::format("problem {}, range over the {} readings", problem, rob.runs.size());
+  sh.colour = colour;
+  for (std::size_t i = 0; i < b.t.size(); ++i) {
+    const double cycle = b.t[i] / dt;
+    if (cycle > limit + 1e-9) break;
+    sh.x.push_back(cycle), sh.low.push_back(b.low[i]), sh.high.push_back(b.high[i]);
+  }
+  return sh;
+}
+
+bool band_above_one(const Robustness& rob) {
+  for (int k : {1, 2})
+    for (double v : ratio_band(rob, k).high)
+      if (std::isfinite(v) && v > 1) return true;
+  return false;
+}
+
+// figure1.csv: every cycle's E1/E2 as the emulator printed it and as the
+// double reference computes it, and the band where the study's grid has the cycle.
+std::string figure1_csv(const Run& p1, const Run& p2, const Robustness& rob) {
+  const double dt = p1.scene.dt;
+  const Band b1 = ratio_band(rob, 1), b2 = ratio_band(rob, 2);
+  std::string out =
+      "cycle,t,problem1_emulator,problem1_double,problem2_emulator,problem2_double,problem1_band_low,problem1_band_high,"
+      "problem2_band_low,problem2_band_high\n";
+  const auto cell = [](double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string(); };
+  const int last = p1.pc.cycles.empty() ? 0 : p1.pc.cycles.back().cycle;
+  for (int c = 0; c <= last; ++c) {
+    const double t = c * dt;
+    std::string row = fmt::format("{},{}", c, cell(t));
+    for (const Run* r : {&p1, &p2}) {
+      const CycleComparison* x = at_cycle(*r, c);
+      row += fmt::format(",{},{}", cell(x ? ratio(x->e1_emulated, x->e2_emulated) : kNaN), cell(x ? ratio(x->e1_double, x->e2_double) : kNaN));
+    }
+    std::string band = ",,,";
+    for (std::size_t g = 0; g < b1.t.size(); ++g)
+      if (std::fabs(b1.t[g] - t) < 1e-9 && g < b2.t.size())
+        band = fmt::format("{},{},{},{}", cell(b1.low[g]), cell(b1.high[g]), cell(b2.low[g]), cell(b2.high[g]));
+    out += row + "," + band + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Picture> figure1_pictures(const ReportInput& in, const Robustness& rob) {
   const Run& p1 = in.find("problem1", in.profiles.front());
   const Run& p2 = in.find("problem2", in.profiles.front());
   const int cycles = in.options.cycles;
+  const double dt = p1.scene.dt;
   std::vector<Picture> out;
   for (int limit : {36, cycles}) {
     if (limit == 36 && cycles <= 36) continue;
     LinePlot plot;
-    plot.title = fmt::format("Figure 1 again: E1/E2 against cycle, cycles 0-{} (profile {})", limit, in.profiles.front());
-    plot.x_label = "cycle";
+    plot.title = fmt::format("Figure 1 again: E1/E2, cycles 0-{} (profile {})", limit, in.profiles.front());
+    plot.x_label = fmt::format("cycle (dt = {})", step_name(dt));
+    plot.x2_label = "flow time t = cycle x dt";
+    plot.x2_per_x = dt;
     plot.y_label = "E1 / E2";
+    plot.y_max = 1;  // the statements' bound; a reading above it is cut off (the caption says so)
     int k = 0;
     for (const Run* r : {&p1, &p2}) {
-      for (bool emulated : {true, false}) {
+      plot.shades.push_back(figure1_shade(rob, k + 1, dt, limit, palette(static_cast<std::size_t>(2 * k))));
+      for (bool emulated : {false, true}) {  // the dots over the line
         Series s;
-        s.label = fmt::format("{} {}", r->scene_name, emulated ? "emulator" : "double");
+        s.label = fmt::format("{}, {}", r->scene_name, emulated ? "emulated program" : "double reference");
         s.colour = palette(static_cast<std::size_t>(emulated ? 2 * k : 2 * k + 1));
-        s.dashed = !emulated;
+        s.markers = emulated;
         const std::vector<double> v = ratios(*r, emulated);
         for (std::size_t i = 0; i < v.size() && r->pc.cycles[i].cycle <= limit; ++i) {
           s.x.push_back(r->pc.cycles[i].cycle);
@@ -87,22 +150,33 @@ std::vector<Picture> figure1_pictures(const ReportInput& in) {
     }
     out.push_back(picture(limit == 36 ? "figure1-36.png" : "figure1.png", plot));
   }
+  out.push_back({"figure1.csv", figure1_csv(p1, p2, rob), 0, 0});
   return out;
 }
 
-void figure1_section(const ReportInput& in, Document& doc, const std::vector<Picture>& pictures, ReportResult& result) {
+void figure1_section(const ReportInput& in, Document& doc, const std::vector<Picture>& pictures, const Robustness& rob, ReportResult& result) {
   const Run& p1 = in.find("problem1", in.profiles.front());
   const Run& p2 = in.find("problem2", in.profiles.front());
   const int cycles = in.options.cycles;
+  const double dt = p1.scene.dt;
   doc.heading(2, "Figure 1 again: E1/E2 per cycle");
-  doc.paragraph(fmt::format("E1/E2 as the emulated program printed it and as the double reference computes it (profile {}; the ratios do not "
-                            "depend on the profile). At cycle 0 the gas is at rest and the ratio is undefined (-). Machine time is the cycle's "
-                            "on the emulator, in seconds.",
-                            in.profiles.front()));
+  doc.paragraph(fmt::format(
+      "E1/E2 as the emulated program printed it (dots) and as the double reference computes it (lines), profile {} (the ratios do not "
+      "depend on the profile), against the cycle (dt = {}) and the flow time t = cycle x dt. The shaded band is the range of E1/E2 over "
+      "the {} readings of the robustness study below (time step, walls, ranking, candidates, floor, the walls' and the free surface's "
+      "treatment), sampled every {} of flow time. LA-1557 appends a graph of the ratio for the first 36 cycles (its Fig. 1), but the "
+      "graph itself is not in the text we have, so it is not drawn here and nothing is compared with it. At cycle 0 the gas is at rest "
+      "and the ratio is undefined (-). Machine time is the cycle's on the emulator, in seconds. The numbers of the figures, band "
+      "included: [figure1.csv](figure1.csv).",
+      in.profiles.front(), step_name(dt), rob.runs.size(), kGridDt));
+  const std::string cut = band_above_one(rob) ? "; the axis ends at E1/E2 = 1, and a reading above it is cut off" : "";
   for (const Picture& p : pictures)
-    if (p.name.rfind("figure1", 0) == 0)
-      doc.figure(fmt::format("Figure 1 again: E1/E2 against cycle, emulator (solid) and double reference (dashed), {}",
-                             p.name == "figure1-36.png" ? "cycles 0-36 (the span of LA-1557's Figure 1)" : fmt::format("cycles 0-{}", cycles)),
+    if (p.name.rfind("figure1", 0) == 0 && p.width > 0)
+      doc.figure(fmt::format("Figure 1 again: E1/E2 against cycle and flow time, emulated program (dots), double reference (lines) and the "
+                             "range over the robustness study's readings (shaded), {}{}",
+                             p.name == "figure1-36.png" ? "cycles 0-36 (the span of LA-1557's Figure 1, not reproduced: not in our text)"
+                                                        : fmt::format("cycles 0-{}", cycles),
+                             cut),
                  p.name);
   result.figure1 = figure1_rows(p1, p2, cycles);
   doc.table({"cycle", "problem 1 emulator", "problem 1 double", "problem 1 machine time (s)", "problem 2 emulator", "problem 2 double",

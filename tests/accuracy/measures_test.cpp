@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+
+#include "emulator/atomic_file.hpp"
 
 #include "sim/accuracy/overrides.hpp"
 #include "sim/accuracy/report.hpp"
@@ -58,6 +61,9 @@ TEST(Measures, ErrorsAndDivergenceTime) {
   EXPECT_NEAR(e.at("ratio_max"), 0.36, 1e-12);
   EXPECT_NEAR(e.at("centre_24"), 0.24, 1e-12);
   EXPECT_NEAR(e.at("front_36"), 0.36, 1e-12);
+  // Positions at fixed flow time: every point 0.01 c off in x and y.
+  EXPECT_NEAR(e.at("positions_12"), std::sqrt(2.0) * 0.12, 1e-12);
+  EXPECT_NEAR(e.at("positions_36"), std::sqrt(2.0) * 0.36, 1e-12);
   // rms gap = sqrt(2) * 0.01 c passes 0.1 first at c = 8.
   EXPECT_DOUBLE_EQ(e.at("divergence"), 8 / 16.0);
   EXPECT_EQ(errors_against(ref, ref, {12}).at("divergence"), 40 / 16.0);  // never: the end of the run
@@ -67,6 +73,40 @@ TEST(Measures, ErrorsAndDivergenceTime) {
   EXPECT_EQ(c.count("ratio_12"), 0u);
   EXPECT_EQ(c.count("ratio_max"), 0u);
   EXPECT_EQ(c.count("ratio_24"), 1u);
+  Trajectory blind = run;  // no positions kept: no position measure
+  for (Sample& s : blind.samples) s.x.clear(), s.y.clear();
+  EXPECT_EQ(errors_against(blind, ref, {12}).count("positions_12"), 0u);
+}
+
+// The work-precision report draws a measure only for points whose reference
+// converged for it (Richardson order at least 1), labels each point with its
+// dt, and says which it left out.
+TEST(Report, DrawsOnlyWhatAConvergedReferenceMeasures) {
+  const auto point = [](const std::string& family, const std::string& label, double dt, double seconds, double order) {
+    Result r;
+    r.text = {{"family", family}, {"label", label}, {"engine", "native"}, {"precision", "double"}, {"reference", "same"},
+              {"reference_rule", family}, {"stopped", ""}};
+    r.number = {{"points", 256}, {"dt", dt}, {"steps", 100}, {"seconds", seconds}, {"e_positions_12", 0.01 * dt * 16},
+                {"r_positions_12", 1e-5}, {"p_positions_12", 2.0}, {"e_ratio_12", 0.1}, {"r_ratio_12", 0.05}, {"p_ratio_12", order},
+                {"e_divergence", 1.0}};
+    return r;
+  };
+  const std::string dir = ::testing::TempDir() + "/maniac-wp-report";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string merged = dir + "/merged.jsonl";
+  write_file_atomically(merged, json_line(point("double", "double dt=1/16", 1.0 / 16, 0.02, 0.3)) +
+                                    json_line(point("double", "double dt=1/32", 1.0 / 32, 0.04, 0.3)) +
+                                    json_line(point("Euclidean ranking (own reference)", "Euclidean dt=1/16", 1.0 / 16, 0.03, 2.5)));
+  write_report(merged, dir + "/out", "test");
+  const std::string md = read_file(dir + "/out/report.md");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out/wp-rule-positions12.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out/wp-rule-ratio12.png"));  // the Euclidean point's reference converged
+  EXPECT_NE(md.find("Not drawn (reference not converged): double dt=1/16, double dt=1/32."), std::string::npos) << md;
+  EXPECT_NE(md.find("0.1 (n)"), std::string::npos);
+  // No point measures E1/E2 at t = 2.25 at all: no diagram.
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/wp-rule-ratio36.png"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Pareto, KeepsPointsNoOtherBeatsInBothTimeAndError) {

@@ -100,6 +100,7 @@ TEST_F(ThreeCycles, WritesEveryFileAndNothingElse) {
   EXPECT_FALSE(r.stopped);
   std::set<std::string> expected = {"report.md", "report.html"};
   for (const ReportImage& im : r.images) expected.insert(im.name);
+  expected.insert("figure1.csv");  // Figure 1's numbers beside it
   for (const char* name : {"figure1.png", "time-by-class.png", "time-by-section.png", "gas-problem1.png", "gas-problem2.png",
                            "gas-jacobian.png", "neighbour-changes.png", "deviation.png"})
     EXPECT_TRUE(expected.contains(name)) << name;
@@ -147,6 +148,38 @@ TEST_F(ThreeCycles, HtmlEmbedsEveryPictureAndFetchesNothing) {
   for (const char* external : {"http://", "https://", "<link", "<script", "@import"})
     EXPECT_EQ(html.find(external), std::string::npos) << external;
   EXPECT_NE(html.find("<table>"), std::string::npos);
+}
+
+// figure1.csv holds the figure's numbers and the band over the robustness
+// study's readings, which contains the double reference (the default reading
+// is one of them, run by the same code).
+TEST_F(ThreeCycles, FigureOneCsvHoldsTheFigureAndItsBand) {
+  std::istringstream csv(read_file((*dir_ / "figure1.csv").string()));
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line.rfind("cycle,t,problem1_emulator,problem1_double,problem2_emulator,problem2_double,problem1_band_low", 0), 0u) << line;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    std::istringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+    cells.resize(10);
+    const int cycle = std::stoi(cells[0]);
+    ASSERT_EQ(cycle, rows++);
+    const Figure1Row& row = result_->figure1.at(static_cast<std::size_t>(cycle));
+    if (cycle == 0) continue;
+    EXPECT_DOUBLE_EQ(std::stod(cells[2]), std::stod(fmt::format("{:.9g}", row.ratio_emulated[0]))) << line;
+    EXPECT_EQ(cells[6].empty(), cycle % 2 != 0) << line;  // the band's grid is every 1/8 of flow time: every 2 cycles
+    if (cycle % 2 == 0) {
+      for (int k : {0, 1}) {
+        const double low = std::stod(cells[6 + 2 * k]), high = std::stod(cells[7 + 2 * k]);
+        EXPECT_LE(low, row.ratio_double[k] * (1 + 1e-8)) << line;
+        EXPECT_GE(high, row.ratio_double[k] * (1 - 1e-8)) << line;
+        EXPECT_LT(low, high) << line;  // the readings do not all agree
+      }
+    }
+  }
+  EXPECT_EQ(rows, 4);  // cycles 0-3
 }
 
 const TimingRow& timing_row(const ReportResult& r, const std::string& program, const std::string& scene, const std::string& profile) {
@@ -284,6 +317,25 @@ TEST(Plot, NiceTicksAndLogAxes) {
   EXPECT_EQ(png_size(render_png(p)), std::make_pair(p.width, p.height));
   p.log_y = true;
   EXPECT_EQ(png_size(render_png(p)), std::make_pair(p.width, p.height));
+  // Figure 1's additions: a band, markers, a second x axis, a ceiling.
+  LinePlot f{"t", "x", "y", {Series{"s", {0, 1, 2}, {0.1, 0.5, 3}, palette(0), false, true}}};
+  f.shades.push_back({"band", {0, 1, 2}, {0, 0.2, 0.3}, {0.5, 0.9, 4}, palette(1)});
+  f.x2_label = "t";
+  f.x2_per_x = 0.0625;
+  f.y_max = 1;
+  EXPECT_EQ(png_size(render_png(f)), std::make_pair(f.width, f.height));
+}
+
+TEST(Plot, TickLabelsAreExactAtTheirStep) {
+  // A step of 0.25 labelled with one decimal gave "0.2" and "0.8" for 0.25 and 0.75.
+  EXPECT_EQ(tick_label(0.25, 0.25), "0.25");
+  EXPECT_EQ(tick_label(0.75, 0.25), "0.75");
+  EXPECT_EQ(tick_label(0.5, 0.25), "0.50");
+  EXPECT_EQ(tick_label(7.5, 2.5), "7.5");
+  EXPECT_EQ(tick_label(0.4, 0.2), "0.4");
+  EXPECT_EQ(tick_label(40, 20), "40");
+  EXPECT_EQ(tick_label(0, 0.25), "0");
+  EXPECT_EQ(tick_label(4e8, 1e8), "4e+08");  // wider than the margin in fixed notation
 }
 
 }  // namespace

@@ -2,6 +2,7 @@ maniac_test(sim_tests
   scene_test.cpp
   neighbour_test.cpp
   tie_rule_test.cpp
+  surface_test.cpp
   walls_test.cpp
   momentum_test.cpp
   cell_list_test.cpp

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
 #include <string>
 
 #include "emulator/home.hpp"
@@ -64,6 +66,24 @@ TEST(Scene, ImpossibleValuesAreRejected) {
 TEST(Scene, BrokenTomlIsLocated) {
   const std::string e = error_of("[time]\ndt = = 1\n");
   EXPECT_NE(e.find("bad.toml:2"), std::string::npos) << e;
+}
+
+// docs/method.md, "Vessel" and "Prominence": the geometry the scene file gives.
+TEST(Scene, TheGeometryIsWhatTheMethodPageSays) {
+  const Scene s = load_scene(home_path("sim/scenes/problem1.toml"));
+  EXPECT_EQ(s.surface - s.bottom, 17.0);  // the vacuum below the surface
+  EXPECT_EQ(s.gas_top - s.surface, 15.0);  // the gas above it
+  EXPECT_LT(2 * std::max(std::fabs(s.left), std::max(std::fabs(s.bottom), std::fabs(s.top))), 64.0);  // 2W within the 40-bit scale
+  const Lattice lat = make_lattice(s);
+  std::map<int, int> rows;
+  for (int r : lat.row)
+    if (r < 0) ++rows[r];
+  EXPECT_EQ(rows, (std::map<int, int>{{-4, 2}, {-3, 4}, {-2, 4}, {-1, 6}}));  // rows of 6, 4, 4, 2 down to the apex
+  // The count does not force the triangle: base 9 / height 3.5 holds the same 16.
+  Scene other = s;
+  other.prominence_base = 9.0;
+  other.prominence_height = 3.5;
+  EXPECT_EQ(make_lattice(other).state.size(), 256u);
 }
 
 TEST(Scene, DefaultsAreTheReportsNumbers) {

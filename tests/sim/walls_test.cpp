@@ -115,7 +115,26 @@ TEST(Floor, ActsOnProblem1FromCycle57) {
     if (with.run().state.y != without.run().state.y || with.run().state.vy != without.run().state.vy) first = c;
   }
   EXPECT_EQ(first, 57);
-  EXPECT_GT(with.run().bounces, 0);  // the backstop, not the floor's images, acts first
+  // The backstop, not the floor's images, acts first: two points bounce on
+  // the floor beyond the two the side walls reflect in both runs that cycle.
+  EXPECT_EQ(without.run().bounces, 2);
+  EXPECT_EQ(with.run().bounces, 4);
+}
+
+TEST(Floor, AtTwiceTheGasHeightItStillActsWithinTheRun) {
+  // docs/method.md: no floor within the 40-bit scale keeps the 100 cycles free
+  // of it; at y = -30.5 (a vacuum 30 deep, twice the 15 of gas) it acts from cycle 87.
+  Scene deep = problem1(), open = problem1();
+  deep.bottom = -30.5;
+  open.walls.bottom = WallModel::Open;
+  NeighbourPlan with(deep), without(open);
+  int first = 0;
+  for (int c = 1; c <= 100 && first == 0; ++c) {
+    with.step();
+    without.step();
+    if (with.run().state.y != without.run().state.y || with.run().state.vy != without.run().state.vy) first = c;
+  }
+  EXPECT_EQ(first, 87);
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ const Robustness& reduced() {
 
 TEST(Robustness, EveryReadingRunsTheSameFlowTime) {
   const Robustness& r = reduced();
-  ASSERT_EQ(r.runs.size(), 11u);  // the default and each factor varied alone
+  ASSERT_EQ(r.runs.size(), 12u);  // the default and each factor varied alone
   EXPECT_EQ(r.flow_time, 6.25);
   for (const ReadingRun& run : r.runs) {
     EXPECT_TRUE(run.error.empty()) << run.reading.label() << ": " << run.error;
@@ -54,6 +54,28 @@ TEST(Robustness, TheDefaultReadingIsProblem1AsTheSceneRunsIt) {
   const std::string md = robustness_markdown(reduced());
   EXPECT_NE(md.find("### Robust findings"), std::string::npos);
   EXPECT_NE(md.find("### Verdicts"), std::string::npos);
+  EXPECT_NE(md.find("measured: range over the readings"), std::string::npos);
+}
+
+TEST(Robustness, TheFreeSurfaceReadingCountsFewerPointsInTheSameMotion) {
+  // gas.free_surface = "excluded" leaves the motion alone (tests/sim/surface_test.cpp)
+  // and changes what E1/E2 counts: its curve is not the default's.
+  const Robustness& r = reduced();
+  const ReadingRun* excluded = nullptr;
+  for (const ReadingRun& run : r.runs)
+    if (run.reading.surface == "excluded") excluded = &run;
+  ASSERT_NE(excluded, nullptr);
+  Reading expected;
+  expected.surface = "excluded";
+  EXPECT_EQ(excluded->reading.label(), expected.label());  // the only factor changed
+  const ReadingRun& base = r.runs.front();
+  ASSERT_EQ(excluded->ratio1.size(), base.ratio1.size());
+  int differ = 0;
+  for (std::size_t i = 0; i < base.ratio1.size(); ++i) differ += excluded->ratio1[i] != base.ratio1[i];
+  EXPECT_GT(differ, 40);  // of 50 grid times
+  bool listed = false;
+  for (const FactorShares& f : r.factors) listed = listed || f.factor == "free surface";
+  EXPECT_TRUE(listed);
 }
 
 TEST(Robustness, TheDtBandHoldsTheDefaultRun) {
