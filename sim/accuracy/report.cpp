@@ -58,11 +58,19 @@ const Measure kMeasures[] = {
     {"energy_drift", "energy drift to t = 6.25, error against the reference's drift", "relative error of the drift", "energy"},
 };
 
-// The reference of a point converged for measure `key` when its observed
-// Richardson order is at least 1: d(dt/64, dt/128) then bounds its own error.
+// The reference of a point converged for measure `key` when its successive
+// differences shrink by at least 1.5 a halving of dt, d(dt/32, dt/64) >=
+// 1.5 d(dt/64, dt/128) (an observed order of at least log2 1.5 = 0.58): its
+// own error is then at most the geometric tail d / (2^order - 1), twice d at
+// worst (own_error below). A looser bound would let a reference that barely
+// moves with dt rank runs by its own error.
+constexpr double kConvergedOrder = 0.5849625007211562;  // log2(1.5)
 bool converged(const Result& r, const std::string& key) {
   const double order = r.num("p_" + key);
-  return std::isfinite(order) && order >= 1;
+  return std::isfinite(order) && order >= kConvergedOrder;
+}
+double own_error(const Result& r, const std::string& key) {
+  return r.num("r_" + key) / (std::exp2(r.num("p_" + key)) - 1);
 }
 
 std::string dt_text(double dt) { return fmt::format("1/{:.0f}", 1.0 / dt); }
@@ -135,13 +143,14 @@ void write_report(const std::string& merged, const std::string& dir, const std::
         row += fmt::format("| {}{} ", num(r->num(std::string("e_") + k)), converged(*r, k) || !std::isfinite(r->num(std::string("e_") + k)) ? "" : " (n)");
       md += row + fmt::format("| {} |\n", r->get("stopped").empty() ? num(r->num("e_divergence"), "{:.3f}") : "stopped");
     }
-    md += "\n(n): the reference has not converged for that measure (Richardson order below 1, table below); not drawn.\n";
+    md += "\n(n): the reference has not converged for that measure (Richardson order below 0.58, table below); not drawn.\n";
     // The reference's Richardson check (from any point measured against it).
     std::map<std::string, const Result*> refs;
     for (const Result* r : pts)
       if (!r->get("reference_rule").empty()) refs.emplace(r->get("reference_rule"), r);
-    md += "\nReferences (Richardson: d = d(dt/64, dt/128) bounds the reference's own error when the observed order "
-          "log2(d(dt/32, dt/64) / d(dt/64, dt/128)) is at least 1; each cell is d, order):\n\n| reference rule |";
+    md += "\nReferences (Richardson: d = d(dt/64, dt/128) and the observed order p = log2(d(dt/32, dt/64) / d(dt/64, dt/128)); "
+          "a reference counts as converged for a measure when p >= log2 1.5 = 0.58, its own error then at most d / (2^p - 1), "
+          "the dotted line of the diagrams; (n): not converged; each cell is d, p):\n\n| reference rule |";
     for (const Measure& m : kMeasures) md += fmt::format(" {} |", m.key);
     md += " own divergence time (dt/64 against dt/128) |\n|---|";
     for (std::size_t k = 0; k < std::size(kMeasures); ++k) md += "---|";
@@ -193,8 +202,8 @@ void write_report(const std::string& merged, const std::string& dir, const std::
         plot.front_y.push_back(errs[i]);
       }
       for (const auto& [rule, r] : refs)
-        if (converged(*r, m.key)) plot.floor_y.push_back(r->num(std::string("r_") + m.key));
-      plot.floor_label = "reference's own error (Richardson)";
+        if (converged(*r, m.key)) plot.floor_y.push_back(own_error(*r, m.key));
+      plot.floor_label = "reference's own error (Richardson bound)";
       write_file_atomically(dir + "/" + png, render_scatter_png(plot));
       md += fmt::format("**{}** (`{}`). Pareto front, from the fastest: ", m.title, png);
       std::string list;
