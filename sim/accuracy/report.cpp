@@ -10,7 +10,7 @@
 #include <iterator>
 #include <numeric>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "sim/accuracy/scatter.hpp"
 #include "sim/accuracy/sweep.hpp"
 

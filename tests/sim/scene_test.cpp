@@ -6,8 +6,8 @@
 #include <map>
 #include <string>
 
-#include "emulator/home.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/home.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/state.hpp"
 
 namespace maniac::sim {
