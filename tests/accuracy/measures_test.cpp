@@ -6,7 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 
 #include "sim/accuracy/overrides.hpp"
 #include "sim/accuracy/report.hpp"

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/home.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/home.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/plan.hpp"
 #include "sim/scene.hpp"
 #include "sim/surface.hpp"
