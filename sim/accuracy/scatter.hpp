@@ -15,7 +15,7 @@ struct ScatterSeries {
   std::string label;
   std::vector<double> x, y;  // non-positive or non-finite points are left out (log axes)
   report::Colour colour;
-  std::vector<std::string> labels;  // one per point, written beside it (e.g. its dt); may be empty
+  std::vector<std::string> labels{};  // one per point, written beside it (e.g. its dt); may be empty
 };
 
 struct Scatter {

@@ -31,9 +31,9 @@ struct LinePlot {
   int width = 900, height = 560;
   bool log_y = false;  // decades on the y axis; points with y <= 0 are skipped
   bool legend_left = false;  // the legend in the upper left corner (else the upper right)
-  std::vector<Shade> shades;
+  std::vector<Shade> shades{};
   // A second x axis along the top, in other units: x2 = x * x2_per_x (e.g. flow time from cycles).
-  std::string x2_label;
+  std::string x2_label{};
   double x2_per_x = 0;  // 0: no second axis
   double y_max = 0;     // > 0: the y axis ends there (what lies above is clipped; linear axes only)
 };
