@@ -219,6 +219,8 @@ void check_precision(Scene& s, const Location& loc) {
       throw InputError(loc, "the 40-bit model has no periodic walls", "mirror, reflect or open walls");
     if (s.walls.neighbours != WallNeighbours::Searched)
       throw InputError(loc, "the 40-bit model searches wall images like points", "walls.neighbours = \"searched\"");
+    if (s.free_surface != FreeSurface::None)
+      throw InputError(loc, "the 40-bit model counts every point in E1 and E2, as the program does", "gas.free_surface = \"none\"");
   }
   if (s.method == Method::Metropolis && s.precision != Precision::Double)
     throw InputError(loc, "the Metropolis method's reference runs in double precision (its 40-bit model is the program's)",

@@ -265,6 +265,10 @@ std::vector<SceneKey> make_keys() {
                                    "the number of points the lattice must make: a check on the geometry"),
       pair<&S::velocity_x, &S::velocity_y>("gas.velocity", "lattice spacings per time unit", "every point's velocity at the start"),
       number<&S::mass>("gas.mass", "", "mass > 0", "each point's mass"),
+      choice<&S::free_surface>("gas.free_surface", "",
+                               "none; excluded: the points whose eight leave a half-plane about them empty are left out of E1 and E2 "
+                               "(a reading of LA-1557's special treatment of the boundary)",
+                               {{"none", FreeSurface::None}, {"excluded", FreeSurface::Excluded}}),
       shifts(),
 
       number<&S::a>("force.a", "force units", "a > 0 (the force is repulsive)", "the strength of the pair force a / r^alpha"),

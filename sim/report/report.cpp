@@ -142,8 +142,14 @@ ReportResult make_report(const ReportOptions& o) {
   }
   for (SnapshotSeries& s : series) s.finish();
 
+  // The robustness study (reduced) first: Figure 1 draws its band.
+  RobustnessOptions ro;
+  ro.threads = std::max(1, o.jobs);
+  ro.command = "maniac reproduce (reduced; maniac bench robustness for the full study)";
+  const Robustness robustness = study_robustness(ro);
+
   // The pictures, then the text that shows them.
-  std::vector<Picture> pictures = figure1_pictures(in);
+  std::vector<Picture> pictures = figure1_pictures(in, robustness);
   pictures.insert(pictures.end(), native.begin(), native.end());
   const std::vector<Picture> time = time_pictures(in);
   pictures.insert(pictures.end(), time.begin(), time.end());
@@ -170,13 +176,8 @@ ReportResult make_report(const ReportOptions& o) {
   }
   machine_time_section(in, doc, result);
   inference_section(in, doc, result);
-  figure1_section(in, doc, pictures, result);
-  {
-    RobustnessOptions ro;
-    ro.threads = std::max(1, o.jobs);
-    ro.command = "maniac reproduce (reduced; maniac bench robustness for the full study)";
-    robustness_section(study_robustness(ro), doc);
-  }
+  figure1_section(in, doc, pictures, robustness, result);
+  robustness_section(robustness, doc);
   gas_section(in, doc, tangled);
   comparison_section(in, doc, result);
   memory_section(in, doc);
