@@ -4,12 +4,14 @@ add_library(maniac_sim STATIC
   scene.cpp
   scene_word.cpp
   lattice.cpp
+  memory.cpp
   geometry.cpp
   neighbours.cpp
   cell_list.cpp
   forces.cpp
   jacobian.cpp
   fixed40.cpp
+  fixed40_candidates.cpp
   plan.cpp
   diagnostics.cpp
   simulation.cpp

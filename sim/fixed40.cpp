@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "emulator/input_error.hpp"
+#include "sim/memory.hpp"
 #include "sim/scene_word.hpp"
 
 namespace maniac::sim {
@@ -50,6 +51,7 @@ Word Fixed40Model::root(Word square, Word start) const {
 Fixed40Model::Fixed40Model(const Scene& scene) : Checked40(cycle_, point_), scene_(scene), geometry_(make_geometry(scene)) {
   using namespace scale40;
   const Lattice lat = make_lattice(scene);
+  check_fits(scene, lat.state.size());  // before any list is made
   const std::size_t n = lat.state.size();
   for (double v : {scene.left, scene.right, scene.bottom, scene.top})
     if (!(std::fabs(2 * v) < 64.0))
@@ -153,27 +155,6 @@ Key40 Fixed40Model::key(int i, std::int32_t site) const {
   };
   return {quantise(l1, length_places_), quantise(mx, length_places_), quantise(r2, area_places_), quantise(toward, length_places_),
           quantise(dy, length_places_), site};
-}
-
-void Fixed40Model::choose_candidates() {
-  const int n = static_cast<int>(x_.size());
-  const int count = scene_.candidates;
-  candidates_.width = count;
-  candidates_.sites.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(count), -1);
-  const auto total = static_cast<std::int32_t>(n * geometry_.image_count);
-  std::vector<Key40> keys;
-  const TieRule rule = scene_.ties;
-  for (int i = 0; i < n; ++i) {
-    point_ = i;
-    keys.clear();
-    for (std::int32_t site = 0; site < total; ++site)
-      if (site != i * geometry_.image_count) keys.push_back(key(i, site));
-    const auto take = std::min<std::size_t>(keys.size(), static_cast<std::size_t>(count));
-    std::partial_sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(take), keys.end(),
-                      [rule](const Key40& a, const Key40& b) { return precedes40(a, b, rule); });
-    for (std::size_t k = 0; k < take; ++k) candidates_.of(i)[k] = keys[k].site;
-  }
-  point_ = -1;
 }
 
 // The program's way: eight passes over the 50 candidates, each taking the

@@ -71,6 +71,11 @@ class Fixed40Model : private Checked40 {
   Word e1_word() const { return e1_; }
   Word e2_word() const { return e2_; }
   int cycle() const { return cycle_; }
+  // Sites looked at choosing the candidates at set-up: its count of work.
+  long long search_work() const { return search_work_; }
+  // The candidates by looking at every site from every point (O(N^2)): the
+  // reference the set-up's grid search must equal (tests/sim, fuzz_scene).
+  SiteLists candidates_by_brute_force();
 
  private:
   struct Wall {
@@ -81,7 +86,7 @@ class Fixed40Model : private Checked40 {
   Word site_x(std::int32_t site) const;
   Word site_y(std::int32_t site) const;
   Key40 key(int i, std::int32_t site) const;
-  void choose_candidates();
+  void choose_candidates();  // sim/fixed40_candidates.cpp
   void choose_neighbours();
   void forces();
   void kick();
@@ -104,6 +109,7 @@ class Fixed40Model : private Checked40 {
   int cycle_ = 0;
   int bounces_ = 0;
   mutable int point_ = -1;  // for overflow reports
+  long long search_work_ = 0;
   NeighbourRun view_;       // a double view of the state, for the shared diagnostics
   std::vector<std::unique_ptr<Probe>> probes_;
 };

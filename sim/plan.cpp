@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "sim/cell_list.hpp"
+#include "sim/memory.hpp"
 #include "sim/parallel.hpp"
 
 namespace maniac::sim {
@@ -16,7 +17,9 @@ constexpr double kGhostMargin = 4.0;  // lattice spacings; only speed depends on
 double ghost_margin(const Scene& s) { return kGhostMargin * s.spacing; }
 
 void choose_candidates(NeighbourRun& r) {
-  r.candidates = nearest_by_brute_force(r.geometry, r.state, r.scene.candidates);
+  // The cell list ranks as the brute-force search does and gives the same
+  // lists (sim/cell_list.hpp), in O(N) instead of O(N^2) (issue #20, D9).
+  r.search_work += nearest_by_cell_list(r.geometry, r.state, r.scene.candidates, r.candidates, 1, ghost_margin(r.scene)).looked_at;
   r.x_at_choice = r.state.x;
   r.y_at_choice = r.state.y;
   ++r.refreshes;
@@ -365,6 +368,7 @@ NeighbourPlan::NeighbourPlan(const Scene& scene) {
   r.geometry = make_geometry(scene);
   r.law = {scene.a, scene.alpha};
   r.state = make_lattice(scene).state;
+  check_fits(scene, r.state.size());  // before any list is made
   r.symmetric = scene.variant != ForceVariant::OneSided;
   const bool modern = scene.precision == Precision::Modern;
   const int threads = modern ? scene.threads : 1;

@@ -31,6 +31,7 @@ struct NeighbourRun {
   double time = 0.0;
   int bounces = 0;
   int refreshes = 0;
+  long long search_work = 0;  // sites looked at choosing candidates: the count of work of set-up and refreshes
 };
 
 class Stage {
