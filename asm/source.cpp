@@ -1,38 +1,22 @@
 #include "asm/source.hpp"
 
-#include <sys/stat.h>
-
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
+#include "emulator/atomic_file.hpp"
+#include "emulator/input_limits.hpp"
 
 namespace maniac::assembly {
 
+// Through the one reader (emulator/atomic_file.hpp): a folder, a device or
+// pipe and a file larger than a source can be are refused before any of it
+// is read (a regular file of gigabytes was read whole before).
 FileReader disk_reader() {
   return [](const std::string& path, std::string& contents, std::string& error) {
-    struct stat info{};
-    if (::stat(path.c_str(), &info) != 0) {
-      error = std::strerror(errno);
+    try {
+      contents = read_file(path, kAssemblySource);
+      return true;
+    } catch (const UnreadableFile& e) {
+      error = e.reason();
       return false;
     }
-    if (!S_ISREG(info.st_mode)) {
-      error = "not a regular file";
-      return false;
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      error = std::strerror(errno);
-      return false;
-    }
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (in.bad()) {
-      error = "read failed";
-      return false;
-    }
-    contents = s.str();
-    return true;
   };
 }
 

@@ -20,6 +20,8 @@ inline constexpr FileLimit kStateFile{"a saved state", 512 * kMiB};
 inline constexpr FileLimit kProfileFile{"a machine profile", 1 * kMiB};
 inline constexpr FileLimit kSceneFile{"a scene", 16 * kMiB};
 inline constexpr FileLimit kMonitorScript{"a monitor script", 16 * kMiB};
+// An assembly source or include: the 1953 programs are a few tens of kilobytes.
+inline constexpr FileLimit kAssemblySource{"an assembly source", 16 * kMiB};
 // A native run of up to 10^7 cycles and its fields.
 inline constexpr FileLimit kCheckpointFile{"a native checkpoint", 4096 * kMiB};
 

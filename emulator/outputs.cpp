@@ -71,25 +71,76 @@ void Outputs::commit() {
   streams_.clear();
 }
 
-void replace_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+void make_output_folder(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  const fs::path target = fs::path(dir).lexically_normal();
-  const fs::path name = target.filename();
-  if (name.empty() || name == "." || name == "..")
+  if (fs::is_directory(dir, ec)) return;
+  // The first part of the path that is not a folder names the reason.
+  for (fs::path p = fs::path(dir).lexically_normal(); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(fs::symlink_status(p, ec)) && !fs::is_directory(p, ec))
+      throw std::runtime_error("cannot make the folder " + dir + ": " + p.string() + " is not a folder");
+    if (!p.has_parent_path() || p.parent_path() == p) break;
+  }
+  if (!fs::create_directories(dir, ec) && ec) throw std::runtime_error("cannot make the folder " + dir + ": " + ec.message());
+}
+
+namespace {
+
+// The checks of a folder to be replaced: the names of its parent and itself,
+// whether it exists; throws what a user is told.
+struct FolderToReplace {
+  std::filesystem::path target, name, parent;
+  bool exists = false;
+};
+
+FolderToReplace folder_to_replace(const std::string& dir, const std::function<bool(const std::string&)>& ours) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  FolderToReplace f;
+  f.target = fs::path(dir).lexically_normal();
+  f.name = f.target.filename();
+  if (f.name.empty() || f.name == "." || f.name == "..")
     throw std::runtime_error("cannot write the folder " + dir + ": name a folder of its own (such as out)");
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::set<std::string> names;
-  for (const auto& [file, contents] : files) names.insert(file);
-  const bool exists = fs::exists(fs::symlink_status(target, ec));
-  if (exists) {
-    if (!fs::is_directory(fs::symlink_status(target, ec)))
+  f.parent = f.target.has_parent_path() ? f.target.parent_path() : fs::path(".");
+  f.exists = fs::exists(fs::symlink_status(f.target, ec));
+  if (f.exists) {
+    if (!fs::is_directory(fs::symlink_status(f.target, ec)))
       throw std::runtime_error("cannot write the folder " + dir + ": it is a file (or a link), not a folder");
-    for (const auto& e : fs::directory_iterator(target, ec))
-      if (!names.count(e.path().filename().string()))
+    for (const auto& e : fs::directory_iterator(f.target, ec))
+      if (!ours(e.path().filename().string()))
         throw std::runtime_error("cannot replace the folder " + dir + ": it holds " + e.path().filename().string() +
                                  ", which this command does not write (expected an empty folder or one it wrote)");
   }
+  return f;
+}
+
+}  // namespace
+
+void check_replaceable_folder(const std::string& dir, const std::function<bool(const std::string&)>& ours) {
+  const FolderToReplace f = folder_to_replace(dir, ours);
+  // The new folder is made beside the old one: its parent must take it.
+  std::error_code ec;
+  const std::string parent = f.parent.string();
+  if (!std::filesystem::exists(f.parent, ec))
+    throw std::runtime_error("cannot write the folder " + dir + ": the folder " + parent + " does not exist");
+  if (!std::filesystem::is_directory(f.parent, ec))
+    throw std::runtime_error("cannot write the folder " + dir + ": " + parent + " is not a folder");
+  if (::access(f.parent.c_str(), W_OK | X_OK) != 0)
+    throw std::runtime_error("cannot write the folder " + dir + ": " + parent + " takes no new folder (" + std::strerror(errno) + ")");
+}
+
+void replace_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files,
+                    const std::function<bool(const std::string&)>& ours) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::set<std::string> names;
+  for (const auto& [file, contents] : files) names.insert(file);
+  const FolderToReplace f =
+      folder_to_replace(dir, [&](const std::string& name) { return names.count(name) != 0 || (ours && ours(name)); });
+  const fs::path& target = f.target;
+  const fs::path& name = f.name;
+  const fs::path& parent = f.parent;
+  const bool exists = f.exists;
   // The new folder, beside the old one so that the rename stays on one file system.
   std::string fresh = (parent / (name.string() + ".new.XXXXXX")).string();
   if (::mkdtemp(fresh.data()) == nullptr) {

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <deque>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,6 +42,12 @@ class Outputs {
   std::deque<AtomicStream> streams_;  // a deque: a stream() reference stays valid
 };
 
+// A command's output folder (`--out DIR`), made now if it is missing (with
+// its parents: an empty folder loses nothing), so that the files in it can
+// be checked before any work. Throws std::runtime_error: "cannot make the
+// folder DIR: why".
+void make_output_folder(const std::string& dir);
+
 // A folder of outputs made as a whole (the report): the files are written
 // into a new folder beside `dir`, flushed, and that folder then takes the
 // place of the old one in one rename (RENAME_EXCHANGE), the old one removed
@@ -49,6 +56,14 @@ class Outputs {
 // folder may hold only files of these names: anything else in it (`--out .`)
 // refuses the whole before anything is written. `files` maps a name (no
 // folder) to its contents. Throws std::runtime_error.
-void replace_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files);
+// `ours` names more files the old folder may hold, that this command writes
+// in some runs and not others (an earlier report's pictures), gone with it.
+void replace_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files,
+                    const std::function<bool(const std::string&)>& ours = {});
+
+// What replace_folder(dir, ..., ours) will need, checked before any work:
+// the folder's parent exists and takes a new folder, `dir` is a folder or
+// nothing, and holds only files `ours` names. Throws std::runtime_error.
+void check_replaceable_folder(const std::string& dir, const std::function<bool(const std::string&)>& ours);
 
 }  // namespace maniac

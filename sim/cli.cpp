@@ -130,9 +130,9 @@ void run_native(const NativeOptions& o) {
     say_error(fmt::format("maniac native: {}\n", e.what()));
     exit_with(kExitBadInput);
   }
-  fmt::print(stderr, "{}: {} cycles in {:.3f} s\n", scene.name, last_cycle, seconds);
+  say_error(fmt::format("{}: {} cycles in {:.3f} s\n", scene.name, last_cycle, seconds));
   if (!summary.stopped.empty()) {
-    fmt::print(stderr, "stopped: {}\n", summary.stopped);
+    say_error(fmt::format("stopped: {}\n", summary.stopped));
     if (summary.failed) exit_with(3);
   }
 }

@@ -70,10 +70,10 @@ void register_compare_command(CLI::App& app) {
         fmt::print("{:>6} {:>14.6g} {:>14.6g} {:>10}\n", g.cycle, g.max_position, g.max_velocity, g.neighbour_differences);
       });
     } catch (const InputError& e) {
-      fmt::print(stderr, "{}\n", e.what());
-      exit_with(2);
+      say_error(fmt::format("{}\n", e.what()));
+      exit_with(kExitBadInput);  // 1, as every command gives for bad input
     } catch (const Overflow40& e) {
-      fmt::print(stderr, "{}\n", e.what());
+      say_error(fmt::format("{}\n", e.what()));
       exit_with(3);
     }
   });

@@ -37,7 +37,8 @@ void check_fits(const Scene& s, std::size_t points) {
   if (need <= have) return;
   const double gib = 1024.0 * 1024.0 * 1024.0;
   const bool candidates = s.precision != Precision::Modern;
-  const Location where{s.file, candidates && s.candidates_line > 0 ? s.candidates_line : s.expected_points_line, 0};
+  const bool at_candidates = candidates && s.candidates_line > 0;
+  const Location where{s.file, at_candidates ? s.candidates_line : s.expected_points_line, at_candidates ? s.candidates_column : 0};
   throw InputError(where,
                    fmt::format("{} points{} need at least {:.1f} GiB for their lists, more than the {:.1f} GiB this process may take", points,
                                candidates ? fmt::format(" with {} candidates each", s.candidates) : std::string(), need / gib, have / gib),

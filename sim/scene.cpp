@@ -307,7 +307,10 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   if (nb) r.only(*nb, "neighbours", {"count", "candidates", "metric", "ties", "refresh", "refresh_every", "refresh_distance"});
   r.integer(nb, "neighbours", "count", s.neighbours);
   r.integer(nb, "neighbours", "candidates", s.candidates);
-  if (nb && nb->get("candidates")) s.candidates_line = static_cast<int>(nb->get("candidates")->source().begin.line);
+  if (const toml::node* c = nb ? nb->get("candidates") : nullptr) {
+    s.candidates_line = static_cast<int>(c->source().begin.line);
+    s.candidates_column = static_cast<int>(c->source().begin.column);
+  }
   r.choice(nb, "neighbours", "metric", s.metric, {{"manhattan", Metric::Manhattan}, {"euclidean", Metric::Euclidean}});
   r.choice(nb, "neighbours", "ties", s.ties, {{"max", TieRule::Max}, {"euclidean", TieRule::Euclidean}, {"index", TieRule::Index}});
   r.choice(nb, "neighbours", "refresh", s.refresh, {{"never", Refresh::Never}, {"every", Refresh::Every}, {"moved", Refresh::Moved}});

@@ -128,7 +128,7 @@ struct Scene {
 
   int neighbours = 8;
   int candidates = 50;
-  int candidates_line = 0;  // where the file says it, for the memory check (sim/memory.hpp)
+  int candidates_line = 0, candidates_column = 0;  // where the file says it, for the memory check (sim/memory.hpp)
   Metric metric = Metric::Manhattan;
   TieRule ties = TieRule::Max;
   Refresh refresh = Refresh::Never;

@@ -166,7 +166,7 @@ int run_command(const RunOptions& o) {
   fmt::print("{}", describe_stop(*m, stop));
   fmt::print("{}", describe_breakdown(*m, sections_of(image.symbols)));
   if (m->read_around.policy() != ReadAroundPolicy::Off) fmt::print("{}", m->read_around.report(8));
-  for (const auto& w : m->warnings) fmt::print(stderr, "warning: {}\n", w);
+  for (const auto& w : m->warnings) say_error(fmt::format("warning: {}\n", w));
   return exit_code(stop.reason);
 }
 

@@ -10,11 +10,13 @@
 #include "emulator/atomic_file.hpp"
 #include "emulator/cli.hpp"
 #include "emulator/input_error.hpp"
+#include "emulator/outputs.hpp"
 #include "sim/accuracy/job.hpp"
 #include "sim/accuracy/jobs.hpp"
 #include "sim/accuracy/report.hpp"
 #include "sim/accuracy/skip.hpp"
 #include "sim/accuracy/sweep.hpp"
+#include "sim/scene.hpp"
 
 namespace maniac {
 
@@ -25,15 +27,19 @@ jobs::PoolResult run_list(const std::string& list, int workers, bool resume) {
   jobs::PoolOptions po;
   po.workers = workers;
   po.resume = resume;
-  po.log = [&](const std::string& s) { fmt::print(stderr, "{}\n", s); };
+  po.log = [&](const std::string& s) { say_error(fmt::format("{}\n", s)); };
   const auto r = jobs::run_jobs(js, po);
-  fmt::print(stderr, "{}: {} ran, {} skipped (result present), {} failed\n", list, r.ran, r.skipped, r.failed);
-  for (const auto& f : r.failures) fmt::print(stderr, "  {}: {}\n", list, f);
+  say_error(fmt::format("{}: {} ran, {} skipped (result present), {} failed\n", list, r.ran, r.skipped, r.failed));
+  for (const auto& f : r.failures) say_error(fmt::format("  {}: {}\n", list, f));
   return r;
 }
 
+// Every output checked before any work, written together at the end (emulator/outputs.hpp).
 void merge_to(const std::string& dir, const std::string& out) {
-  write_file_atomically(out, jobs::merge_results(dir, out));
+  Outputs outputs;
+  outputs.check(out);
+  outputs.put(out, jobs::merge_results(dir, out));
+  outputs.commit();
 }
 
 void register_jobs(CLI::App& bench) {
@@ -80,13 +86,20 @@ void register_accuracy(CLI::App& bench) {
     if (!acc->get_subcommands().empty()) return;
     guarded("bench accuracy", [&] {
       const std::string list = all->dir + "/jobs.txt", merged = all->dir + "/merged.jsonl";
-      std::filesystem::create_directories(all->dir);
+      // The merged results and the report are checked before the sweep and
+      // written together after it; the job list, results and references are
+      // the sweep's own working files (each written whole, kept to resume).
+      Outputs outputs;
+      accuracy::check_report_outputs(all->dir, outputs);
+      outputs.check(merged);
       jobs::write_job_list(list, accuracy::sweep_jobs(all->sweep == "ci" ? accuracy::Sweep::Ci : accuracy::Sweep::Full, all->dir,
                                                       all->dir + "/ref"));
       if (run_list(list, all->workers, true).failed > 0) exit_with(1);
-      merge_to(all->dir + "/results", merged);
+      const std::string results = jobs::merge_results(all->dir + "/results", merged);
       const std::string command = fmt::format("maniac bench accuracy --sweep {} --dir {} -j {}", all->sweep, all->dir, all->workers);
-      accuracy::write_report(merged, all->dir, command);
+      accuracy::write_report(results, merged, all->dir, command, outputs);
+      outputs.put(merged, results);
+      outputs.commit();
       fmt::print("{}/report.md, {}/work-precision.csv and the diagrams in {}\n", all->dir, all->dir, all->dir);
     });
   });
@@ -99,6 +112,8 @@ void register_accuracy(CLI::App& bench) {
   list->add_option("-o,--out", *list_out, "The job list file")->required();
   list->callback([lo, list_out] {
     guarded("bench accuracy list", [&] {
+      Outputs outputs;
+      outputs.check(*list_out);
       jobs::write_job_list(*list_out, accuracy::sweep_jobs(lo->sweep == "ci" ? accuracy::Sweep::Ci : accuracy::Sweep::Full, lo->dir,
                                                            lo->dir + "/ref"));
     });
@@ -124,10 +139,15 @@ void register_accuracy(CLI::App& bench) {
   run->callback([jo, out, no_positions] {
     guarded("bench accuracy run", [&] {
       jo->positions = !*no_positions;
-      const auto r = accuracy::run_accuracy_job(*jo, *out);
+      // The result's folder made (a job list names a results/ folder of its
+      // own) and the result checked before the run.
       const auto parent = std::filesystem::path(*out).parent_path();
-      if (!parent.empty()) std::filesystem::create_directories(parent);
-      write_file_atomically(*out, accuracy::json_line(r));
+      if (!parent.empty()) make_output_folder(parent.string());
+      Outputs outputs({sim::resolve_scene_path(jo->scene)});
+      outputs.check(*out);
+      const auto r = accuracy::run_accuracy_job(*jo, *out);
+      outputs.put(*out, accuracy::json_line(r));
+      outputs.commit();
     });
   });
 
@@ -137,8 +157,11 @@ void register_accuracy(CLI::App& bench) {
   report->add_option("--dir", rep->second, "Where the diagrams, CSV and report.md go")->required();
   report->callback([rep] {
     guarded("bench accuracy report", [&] {
-      accuracy::write_report(rep->first, rep->second,
-                             fmt::format("maniac bench accuracy report {} --dir {}", rep->first, rep->second));
+      Outputs outputs({rep->first});
+      accuracy::check_report_outputs(rep->second, outputs);
+      accuracy::write_report(read_file(rep->first), rep->first, rep->second,
+                             fmt::format("maniac bench accuracy report {} --dir {}", rep->first, rep->second), outputs);
+      outputs.commit();
     });
   });
 }

@@ -74,9 +74,15 @@ std::string panel_title(const std::string& panel) {
 
 }  // namespace
 
-void write_report(const std::string& merged, const std::string& dir, const std::string& command) {
-  const std::vector<Result> rs = parse_results(read_file(merged), merged);
-  std::filesystem::create_directories(dir);
+void check_report_outputs(const std::string& dir, Outputs& outputs) {
+  make_output_folder(dir);
+  outputs.check(dir + "/report.md");
+  outputs.check(dir + "/work-precision.csv");
+}
+
+void write_report(const std::string& merged, const std::string& merged_name, const std::string& dir, const std::string& command,
+                  Outputs& outputs) {
+  const std::vector<Result> rs = parse_results(merged, merged_name);
   const std::string date = today();
 
   // The CSV behind every diagram.
@@ -93,7 +99,7 @@ void write_report(const std::string& merged, const std::string& dir, const std::
     for (const auto& c : cols) csv += "," + (std::isfinite(r.num(c)) ? fmt::format("{:.6g}", r.num(c)) : std::string());
     csv += ",\"" + r.get("stopped") + "\"\n";
   }
-  write_file_atomically(dir + "/work-precision.csv", csv);
+  outputs.put(dir + "/work-precision.csv", csv);
 
   std::string md = fmt::format("# Run time against error\n\nMade by `{}` on {} (run time: CPU seconds of the run alone on this "
                                "machine, the smallest of up to 5 repeats).\n\n",
@@ -152,7 +158,7 @@ void write_report(const std::string& merged, const std::string& dir, const std::
       for (const auto& [rule, r] : refs) plot.floor_y.push_back(r->num(std::string("r_") + m.key));
       plot.floor_label = "reference's own error (Richardson)";
       const std::string png = fmt::format("wp-{}-{}.png", panel, m.file);
-      write_file_atomically(dir + "/" + png, render_scatter_png(plot));
+      outputs.put(dir + "/" + png, render_scatter_png(plot));
       md += fmt::format("**{}** (`{}`). Pareto front, from the fastest: ", m.title, png);
       std::string list;
       for (std::size_t i : front)
@@ -178,7 +184,7 @@ void write_report(const std::string& merged, const std::string& dir, const std::
     }
     for (const auto& [rule, r] : refs) div.floor_y.push_back(r->num("ref_divergence"));
     div.floor_label = "the reference's own (dt/64 vs dt/128)";
-    write_file_atomically(dir + fmt::format("/wp-{}-divergence.png", panel), render_scatter_png(div));
+    outputs.put(dir + fmt::format("/wp-{}-divergence.png", panel), render_scatter_png(div));
     md += fmt::format("Divergence times: `wp-{}-divergence.png`.\n\n", panel);
   }
 
@@ -235,14 +241,14 @@ void write_report(const std::string& merged, const std::string& dir, const std::
       md += fmt::format("* {}: {}\n", names[k], steps);
     }
     plot.floor_label = fmt::format("floor: change N {} -> {}", coarse.num("points"), fine.num("points"));
-    write_file_atomically(dir + "/wp-n-study.png", render_scatter_png(plot));
+    outputs.put(dir + "/wp-n-study.png", render_scatter_png(plot));
     md += fmt::format("\nDiagram: `wp-n-study.png`. Dotted, in each measure's colour: the change of the last doubling of the vessel "
                       "(N = {} to {}). With k = 8 fixed, refining N need not converge (method-notes fact 6): a measure whose "
                       "differences stay at its dotted line as N grows has reached that floor (to be reported, not chased); one whose "
                       "differences fall below it is still converging in N.\n",
                       coarse.num("points"), fine.num("points"));
   }
-  write_file_atomically(dir + "/report.md", md);
+  outputs.put(dir + "/report.md", md);
 }
 
 }  // namespace maniac::accuracy

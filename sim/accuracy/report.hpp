@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "emulator/outputs.hpp"
 #include "sim/accuracy/result.hpp"
 
 namespace maniac::accuracy {
@@ -14,6 +15,12 @@ namespace maniac::accuracy {
 // point is both faster and more accurate. In order of increasing time.
 std::vector<std::size_t> pareto_front(const std::vector<double>& seconds, const std::vector<double>& error);
 
-void write_report(const std::string& merged, const std::string& dir, const std::string& command);
+// The report of the merged results `merged` (read from the file of that
+// name): its files (DIR/report.md, work-precision.csv, the diagrams) are
+// staged in `outputs`, whose commit() writes them all or none; the caller
+// checks DIR and its report.md before its work (report_outputs).
+void write_report(const std::string& merged, const std::string& merged_name, const std::string& dir, const std::string& command,
+                  Outputs& outputs);
+void check_report_outputs(const std::string& dir, Outputs& outputs);
 
 }  // namespace maniac::accuracy

@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 
+#include "emulator/cli.hpp"
 #include "emulator/machine.hpp"
 #include "emulator/trace.hpp"
 #include "sim/plan.hpp"
@@ -67,7 +68,7 @@ Variant plan_variant(const std::string& feature, const std::string& state, const
       (*plan)->step();
       if (record) sink += (*plan)->record().e1;
     }
-    if (!std::isfinite(sink)) fmt::print(stderr, "(non-finite E1)\n");
+    if (!std::isfinite(sink)) say_error(fmt::format("(non-finite E1)\n"));
   };
   return v;
 }
@@ -142,7 +143,7 @@ Variant machine_variant(const std::string& feature, const std::string& state, st
       const Stop s = (*m)->run({200000, 0});
       if (between) between(**m);
       if (s.reason != StopReason::OrderLimit) {
-        if (s.reason != StopReason::Halt) fmt::print(stderr, "the program stopped: {}\n", stop_name(s.reason));
+        if (s.reason != StopReason::Halt) say_error(fmt::format("the program stopped: {}\n", stop_name(s.reason)));
         return;
       }
     }

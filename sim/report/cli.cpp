@@ -8,6 +8,7 @@
 
 #include "emulator/cli.hpp"
 #include "emulator/input_error.hpp"
+#include "emulator/outputs.hpp"
 #include "sim/report/report.hpp"
 
 namespace maniac {
@@ -36,16 +37,18 @@ void register_report_commands(CLI::App& app) {
         constexpr int kWidth = 30;
         const int filled = static_cast<int>(share * kWidth + 0.5);
         const std::string left = share > 0.02 ? fmt::format("about {:.0f} s left", t / share * (1 - share)) : "estimating";
-        fmt::print(stderr, "\r\033[K[{}{}] {:3.0f}%  {:.0f} s, {}  ({})", std::string(static_cast<std::size_t>(filled), '#'),
-                   std::string(static_cast<std::size_t>(kWidth - filled), '.'), 100 * share, t, left, what);
+        say_error(fmt::format("\r\033[K[{}{}] {:3.0f}%  {:.0f} s, {}  ({})", std::string(static_cast<std::size_t>(filled), '#'),
+                   std::string(static_cast<std::size_t>(kWidth - filled), '.'), 100 * share, t, left, what));
         std::fflush(stderr);
       };
-      fmt::print(stderr, "reproduce: starting ...");
+      say_error(fmt::format("reproduce: starting ..."));
       std::fflush(stderr);
     }
     try {
+      // The folder checked before the runs (replace_folder takes it at the end).
+      check_replaceable_folder(options.out, report::is_report_file);
       const report::ReportResult r = report::make_report(options);
-      if (tty) fmt::print(stderr, "\r\033[K");
+      if (tty) say_error(fmt::format("\r\033[K"));
       fmt::print("wrote {} and {} ({} files) in {:.1f} s; emulator against the 40-bit model: {} words differ\n", r.files[0], r.files[1], r.files.size(),
                  elapsed(), r.differing_words);
       if (r.differing_words != 0) exit_with(1);
@@ -53,12 +56,12 @@ void register_report_commands(CLI::App& app) {
     } catch (const CLI::Error&) {
       throw;
     } catch (const InputError& e) {
-      if (tty) fmt::print(stderr, "\n");
+      if (tty) say_error(fmt::format("\n"));
       say_error(fmt::format("{}\n", e.what()));
       exit_with(kExitBadInput);  // 1 for bad input and unwritable outputs
     } catch (const std::runtime_error& e) {
-      if (tty) fmt::print(stderr, "\n");
-      say_error(fmt::format("{}\n", e.what()));
+      if (tty) say_error(fmt::format("\n"));
+      say_error(fmt::format("maniac reproduce: {}\n", e.what()));
       exit_with(kExitBadInput);  // 1 for bad input and unwritable outputs
     }
   });

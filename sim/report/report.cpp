@@ -84,6 +84,10 @@ const Run& ReportInput::find(const std::string& scene, const std::string& profil
   throw std::logic_error("the report has no run of " + scene + " under " + profile);
 }
 
+bool is_report_file(const std::string& name) {
+  return name == "report.md" || name == "report.html" || (name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0);
+}
+
 ReportResult make_report(const ReportOptions& o) {
   ReportInput in{o, profile_list(o.profile), {}, {}};  // a bad profile name fails before any work
   for (int c : kSnapshotCycles)
@@ -155,7 +159,7 @@ ReportResult make_report(const ReportOptions& o) {
   }
   files.emplace_back("report.html", html);
   files.emplace_back("report.md", md);
-  replace_folder(o.out, files);
+  replace_folder(o.out, files, is_report_file);
   result.files.insert(result.files.begin(), {path("report.md"), path("report.html")});
   result.markdown = md;
   return result;

@@ -78,5 +78,8 @@ struct ReportResult {
 };
 
 ReportResult make_report(const ReportOptions& options);  // throws std::runtime_error / InputError
+// The names a report folder holds (report.md, report.html, its pictures): an
+// old folder holding only these is replaced whole, anything else refuses it.
+bool is_report_file(const std::string& name);
 
 }  // namespace maniac::report

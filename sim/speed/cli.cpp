@@ -61,7 +61,7 @@ void bench_speed(const Options& o) {
     if (o.stop_each_cycle) m->stop_at(setup.program.slot("cycle_end"));
     const TimedRun f = run_fast(*m);
     if (f.stop.reason != StopReason::Halt) {
-      fmt::print(stderr, "the program did not halt: {}\n", describe_stop(*m, f.stop));
+      say_error(fmt::format("the program did not halt: {}\n", describe_stop(*m, f.stop)));
       exit_with(1);
     }
     if (f.seconds < fast.seconds) fast = f;

@@ -8,6 +8,7 @@
 #include "emulator/atomic_file.hpp"
 #include "emulator/cli.hpp"
 #include "emulator/input_error.hpp"
+#include "emulator/outputs.hpp"
 #include "sim/report/robustness.hpp"
 #include "sim/stability/report.hpp"
 
@@ -63,9 +64,13 @@ void register_robustness_command(CLI::App& bench) {
     if (a->quick) o.command += " --quick";
     if (a->flow_time > 0) o.command += fmt::format(" --flow-time {}", a->flow_time);
     guarded("bench robustness", [&] {
+      // Checked before the study, written at its end (emulator/outputs.hpp).
+      Outputs outputs;
+      make_output_folder(a->out);
+      outputs.check(a->out + "/robustness.md");
       const report::Robustness r = report::study_robustness(o);
-      std::filesystem::create_directories(a->out);
-      write_file_atomically(a->out + "/robustness.md", report::robustness_markdown(r));
+      outputs.put(a->out + "/robustness.md", report::robustness_markdown(r));
+      outputs.commit();
       fmt::print("wrote {}/robustness.md ({} readings)\n", a->out, r.runs.size());
     });
   });
@@ -93,12 +98,20 @@ void register_stability_commands(CLI::App& bench) {
     if (!a->cases.empty()) command += " --cases " + a->cases;
     if (a->emulated_cycles >= 0) command += fmt::format(" --emulated-cycles {}", a->emulated_cycles);
     guarded("bench stability", [&] {
+      // The folder and the report checked before the runs; the report and
+      // its plots written together at the end (emulator/outputs.hpp).
+      Outputs outputs;
+      make_output_folder(a->out);
+      outputs.check(a->out + "/stability.md");
       const sim::stability::StabilityReport r = sim::stability::make_stability_report(o, cases, command, emulated);
-      std::filesystem::create_directories(a->out);
-      for (const auto& [name, bytes] : r.files) write_file_atomically(a->out + "/" + name, bytes);
-      write_file_atomically(a->out + "/stability.md", r.markdown);
+      for (const auto& [name, bytes] : r.files) {
+        outputs.check(a->out + "/" + name);
+        outputs.put(a->out + "/" + name, bytes);
+      }
+      outputs.put(a->out + "/stability.md", r.markdown);
+      outputs.commit();
       fmt::print("wrote {}/stability.md and {} plots\n", a->out, r.files.size());
-      for (const auto& f : r.failures) fmt::print(stderr, "stability: {}\n", f);
+      for (const auto& f : r.failures) say_error(fmt::format("stability: {}\n", f));
       if (!r.failures.empty()) exit_with(1);
     });
   });

@@ -90,6 +90,42 @@ TEST_F(OutputsTest, AFolderHoldingOtherFilesIsNotReplaced) {
   EXPECT_THROW(replace_folder(".", {{"report.md", "new\n"}}), std::runtime_error);
 }
 
+// Before any work, what replace_folder will need: the reproduce of an hour
+// must not fail at its end on a folder it could have refused at the start.
+TEST_F(OutputsTest, AFolderIsCheckedBeforeTheWork) {
+  const auto png_or_md = [](const std::string& n) { return n == "report.md" || n.ends_with(".png"); };
+  fs::create_directories(dir_ / "out");
+  write_file_atomically(at("out/report.md"), "old\n");
+  write_file_atomically(at("out/old.png"), "an earlier run's picture\n");
+  EXPECT_NO_THROW(check_replaceable_folder(at("out"), png_or_md));
+  EXPECT_NO_THROW(check_replaceable_folder(at("fresh"), png_or_md));  // made at the end
+  write_file_atomically(at("out/notes.txt"), "mine\n");
+  const auto message = [&](const std::string& dir) {
+    try {
+      check_replaceable_folder(dir, png_or_md);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(at("out")), "cannot replace the folder " + at("out") +
+                                    ": it holds notes.txt, which this command does not write (expected an empty folder or one it wrote)");
+  EXPECT_EQ(message(at("no/such")), "cannot write the folder " + at("no/such") + ": the folder " + at("no") + " does not exist");
+  EXPECT_EQ(message(at("out/notes.txt/x")), "cannot write the folder " + at("out/notes.txt/x") + ": " + at("out/notes.txt") + " is not a folder");
+  EXPECT_EQ(read_file(at("out/notes.txt")), "mine\n");
+}
+
+// An earlier report's pictures that this one does not draw go with the old folder.
+TEST_F(OutputsTest, AReplacedFolderLosesTheOldReportsOtherPictures) {
+  fs::create_directories(dir_ / "out");
+  write_file_atomically(at("out/report.md"), "old\n");
+  write_file_atomically(at("out/old.png"), "an earlier run's picture\n");
+  replace_folder(at("out"), {{"report.md", "new\n"}}, [](const std::string& n) { return n.ends_with(".png"); });
+  EXPECT_EQ(read_file(at("out/report.md")), "new\n");
+  EXPECT_FALSE(fs::exists(at("out/old.png")));
+  EXPECT_EQ(names(), std::vector<std::string>{"out"});
+}
+
 TEST_F(OutputsTest, TheReaderRefusesWhatIsNoRegularFileAndWhatIsTooLarge) {
   EXPECT_THROW(read_file("/dev/zero"), UnreadableFile);
   EXPECT_THROW(read_file(dir_.string()), UnreadableFile);

@@ -32,6 +32,58 @@ case_stdout_full_help() {  # D12: even --help
   "$maniac" --help > /dev/full 2> err.txt
   [ $? = 1 ] || fail "exit $?, expected 1"
 }
+# Every command, on a success and on a failure, with stderr unwritable: no
+# abort, and the exit code it gives with a writable stderr (a note on stderr,
+# such as native's "N cycles in S s", once made a finished run exit 1).
+case_stderr_full_every_command() {  # D3, for every command
+  local mon=$top/tests/emulator/monitor tiny=$catalogue/good/tiny.toml
+  mkdir in && echo '{"x":1}' > in/a.jsonl
+  printf 'maniac bench jobs merge in --out jobs/1.jsonl\n' > list.txt
+  "$maniac" disasm "$cli/sum.img" -o sum.mas 2> /dev/null || fail "disasm"
+  echo "a file" > taken
+  local line
+  while IFS= read -r line; do
+    [ -n "$line" ] || continue
+    eval "$line" > /dev/null 2> err.txt
+    local want=$?
+    eval "$line" > /dev/null 2> /dev/full
+    local got=$?
+    [ "$got" = "$want" ] || fail "exit $got with stderr full, $want with it writable: $line"
+    [ "$got" -lt 128 ] || fail "ended by a signal ($got): $line"
+  done <<EOF2
+"\$maniac" --version
+"\$maniac" --help
+"\$maniac" rnu
+"\$maniac" run "\$cli/sum.img"
+"\$maniac" run "\$cli/bad.img"
+"\$maniac" run "\$cli/sum.img" --max-orders x
+"\$maniac" run "\$cli/endless.img" --max-orders 1000
+"\$maniac" monitor "\$mon/sum.img" --script "\$mon/session.mon"
+"\$maniac" monitor "\$mon/sum.img" --script "\$mon/fails.mon"
+"\$maniac" monitor "\$mon/sum.img" --script "\$mon/bad_command.mon"
+"\$maniac" asm sum.mas -o sum.img
+"\$maniac" asm "\$top/tests/asm/bad/missing_comma.mas" -o bad.img
+"\$maniac" disasm "\$cli/sum.img"
+"\$maniac" disasm "\$cli/bad.img"
+"\$maniac" native --scene "\$tiny" --cycles 2
+"\$maniac" native --scene no-such-scene.toml
+"\$maniac" precision --scene "\$tiny" --cycles 1
+"\$maniac" precision --scene no-such-scene.toml
+"\$maniac" tape --scene problem1 -o t.tape
+"\$maniac" tape --scene problem1 -o taken/t.tape
+"\$maniac" compare --scene problem1 --cycles 1 --profile ias -q
+"\$maniac" compare --scene no-such-scene.toml
+"\$maniac" reproduce -o taken/out
+"\$maniac" bench jobs run list.txt
+"\$maniac" bench jobs merge in --out m.jsonl
+"\$maniac" bench jobs merge taken --out m.jsonl
+"\$maniac" bench accuracy run --scene "\$tiny" --reference none -o r.jsonl
+"\$maniac" bench accuracy run --scene no-such-scene.toml -o r.jsonl
+"\$maniac" bench accuracy --dir taken/a
+"\$maniac" bench stability --quick -o taken/s
+"\$maniac" bench robustness --quick --out taken/r
+EOF2
+}
 
 # ---- signals (D4) ----
 
@@ -191,4 +243,60 @@ case_jobs_sigint_to_the_pool_alone() {  # D15: a SIGINT to the pool alone left i
     fail "a job outlived its pool"
   fi
   stderr_has "interrupted: the running jobs were stopped"
+}
+
+# ---- a report folder replaced whole ----
+
+case_reproduce_killed_while_writing() {  # the old report or the new one, whole, never a mix
+  mkdir out && echo old > out/report.md && echo old > out/old.png
+  "$maniac" reproduce --cycles 1 --profile ias -o out > out.txt 2> err.txt &
+  local pid=$!
+  # Its writing window opens with the new folder beside the old one: killed
+  # as soon as that is seen, while it fills the new folder.
+  until compgen -G 'out.new.*' > /dev/null; do
+    kill -0 $pid 2> /dev/null || fail "reproduce ended before it wrote: $(cat err.txt)"
+  done
+  kill -KILL $pid
+  wait $pid
+  [ "$(cd out && ls | tr '\n' ' ')" = "old.png report.md " ] || fail "the old report is not whole: $(ls out)"
+  same out/report.md old
+  same out/old.png old
+  # Left to run, the new report takes the old one's place whole: the old
+  # picture it does not draw goes with it; the killed run's folder stays beside.
+  run 0 "$maniac" reproduce --cycles 1 --profile ias -o out
+  [ ! -e out/old.png ] || fail "the old report's picture is beside the new report"
+  [ -s out/report.html ] || fail "no report.html"
+  local png
+  for png in $(grep -o '([a-z0-9-]*\.png)' out/report.md | tr -d '()' | sort -u); do
+    [ -s "out/$png" ] || fail "the new report names $png, which is not in out/"
+  done
+  compgen -G 'out.new.*' > /dev/null || fail "no sign that the first run was killed inside its writing window"
+}
+
+# ---- memory: refused up front with the figure it would need (D9) ----
+
+case_lists_that_cannot_fit_are_refused() {  # D9: a bare std::bad_alloc
+  ulimit -v 4000000  # 4 GB: the lattice of 10^7 points fits, its candidate lists (40 GB) do not
+  cat > big.toml <<'EOF2'
+[vessel]
+left = -8.0
+right = 8.0
+bottom = -8.0
+top = 8.0
+[walls]
+left = "periodic"
+right = "periodic"
+bottom = "periodic"
+top = "periodic"
+[gas]
+spacing = 0.00506
+surface = -8.0
+top = 8.0
+prominence_height = 0.0
+points = 0
+[neighbours]
+candidates = 1000
+EOF2
+  run 1 "$maniac" native --scene big.toml --cycles 0 --quiet
+  stderr_is "big.toml:18:14: error: 9998244 points with 1000 candidates each need at least 38.4 GiB for their lists, more than the 3.8 GiB this process may take (expected fewer points (a larger gas.spacing) or fewer candidates)"
 }

@@ -5,6 +5,7 @@ maniac_test(sim_tests
   walls_test.cpp
   momentum_test.cpp
   cell_list_test.cpp
+  setup_test.cpp
   jacobian_test.cpp
   fixed40_test.cpp
   cli_test.cpp
