@@ -201,12 +201,12 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
   const double x0 = grid.x0, y0 = grid.y0, cell = grid.cell;
 
   std::atomic<int> fallbacks{0}, past_margin{0};
-  std::atomic<long long> looked_at{0};
+  std::atomic<long long> looked_at{0}, cells_looked_into{0};
   const double quantum = g.metric == Metric::Manhattan ? g.length_quantum : g.area_quantum;
   const bool periodic = g.periodic_x || g.periodic_y;
   parallel_for(threads, n, [&](int begin, int end) {
     Best best(count, g.ties);
-    long long looked = 0;
+    long long looked = 0, cells = 0;
     for (int i = begin; i < end; ++i) {
       best.clear();
       const double xi = s.x[static_cast<std::size_t>(i)], yi = s.y[static_cast<std::size_t>(i)];
@@ -223,11 +223,14 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
       if (g.periodic_y) ghost_bound = std::min(ghost_bound, std::min(yi - g.bottom, g.top - yi) + margin);
       bool certified = false, past = false;
       for (int ring = 0;; ++ring) {
-        for (int gy = cy - ring; gy <= cy + ring; ++gy) {
-          if (gy < 0 || gy >= ny) continue;
+        // Only the ring's cells inside the grid: a ring far past its edges costs nothing.
+        for (int gy = std::max(0, cy - ring); gy <= std::min(ny - 1, cy + ring); ++gy) {
           const bool edge_row = gy == cy - ring || gy == cy + ring;
-          for (int gx = cx - ring; gx <= cx + ring; gx += (edge_row || ring == 0) ? 1 : 2 * ring) {
-            if (gx < 0 || gx >= nx) continue;
+          const int step = (edge_row || ring == 0) ? 1 : 2 * ring;
+          int gx = cx - ring;
+          if (gx < 0) gx += (-gx + step - 1) / step * step;  // the first in the grid
+          for (; gx <= std::min(nx - 1, cx + ring); gx += step) {
+            ++cells;
             const int c = gy * nx + gx;
             const std::int32_t first = grid.start[static_cast<std::size_t>(c)], stop = grid.start[static_cast<std::size_t>(c) + 1];
             looked += stop - first;
@@ -291,8 +294,9 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
       }
     }
     looked_at += looked;
+    cells_looked_into += cells;
   });
-  return {fallbacks.load(), past_margin.load(), looked_at.load(), cell};
+  return {fallbacks.load(), past_margin.load(), looked_at.load(), cells_looked_into.load(), cell};
 }
 
 }  // namespace maniac::sim

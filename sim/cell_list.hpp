@@ -17,6 +17,7 @@ struct CellListStats {
   int fallbacks = 0;          // points searched by brute force (O(N) each)
   int past_margin = 0;        // points whose search went past the ghost margin
   long long looked_at = 0;    // sites looked at in all (a brute-force search: every site)
+  long long cells = 0;        // cells of the grid looked into: the search's steps
   double cell_size = 0.0;
 };
 

@@ -159,8 +159,10 @@ void Fixed40Model::choose_candidates() {
     for (int ring = 0;; ++ring) {
       for (int gy = std::max(0, cy - ring); gy <= std::min(grid.ny - 1, cy + ring); ++gy) {
         const bool edge_row = gy == cy - ring || gy == cy + ring;
-        for (int gx = cx - ring; gx <= cx + ring; gx += (edge_row || ring == 0) ? 1 : 2 * ring) {
-          if (gx < 0 || gx >= grid.nx) continue;
+        const int step = (edge_row || ring == 0) ? 1 : 2 * ring;
+        int gx = cx - ring;
+        if (gx < 0) gx += (-gx + step - 1) / step * step;  // the first in the grid
+        for (; gx <= std::min(grid.nx - 1, cx + ring); gx += step) {
           const auto c = static_cast<std::size_t>(gy) * static_cast<std::size_t>(grid.nx) + static_cast<std::size_t>(gx);
           looked += grid.start[c + 1] - grid.start[c];
           for (std::int32_t e = grid.start[c]; e < grid.start[c + 1]; ++e) {

@@ -3,10 +3,17 @@
 # pipe), threads that cannot be made, memory and file-size limits. One ctest
 # per case, each under `timeout -s KILL` so that a hang fails it.
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh fault_cases REGEX "^case_[a-z0-9_]+\\(\\)")
+# Cases that run `maniac reproduce` whole (twice: 17 s on a loaded machine)
+# get 120 s; every other case 30 s.
 foreach(line IN LISTS fault_cases)
   string(REGEX REPLACE "^case_([a-z0-9_]+)\\(\\).*" "\\1" name "${line}")
+  set(seconds 30)
+  if(name MATCHES "^reproduce_")
+    set(seconds 120)
+  endif()
+  math(EXPR ctest_seconds "${seconds} + 10")
   add_test(NAME fault.${name}
-           COMMAND timeout -s KILL 30 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${name} $<TARGET_FILE:maniac>
+           COMMAND timeout -s KILL ${seconds} bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${name} $<TARGET_FILE:maniac>
                    ${CMAKE_CURRENT_BINARY_DIR}/work-${name})
-  set_tests_properties(fault.${name} PROPERTIES LABELS faults TIMEOUT 40)
+  set_tests_properties(fault.${name} PROPERTIES LABELS faults TIMEOUT ${ctest_seconds})
 endforeach()

@@ -82,6 +82,8 @@ case_stderr_full_every_command() {  # D3, for every command
 "\$maniac" bench accuracy --dir taken/a
 "\$maniac" bench stability --quick -o taken/s
 "\$maniac" bench robustness --quick --out taken/r
+"\$maniac" bench skip --rounds 0
+"\$maniac" bench speed --scene no-such-scene.toml
 EOF2
 }
 
@@ -247,6 +249,16 @@ case_jobs_sigint_to_the_pool_alone() {  # D15: a SIGINT to the pool alone left i
 
 # ---- a report folder replaced whole ----
 
+# out/ holds a new report, whole: report.html, every picture report.md names,
+# and nothing of the old report (its picture old.png).
+new_report_whole() {
+  [ ! -e out/old.png ] || fail "the old report's picture is beside the new report"
+  [ -s out/report.html ] || fail "no report.html"
+  local png
+  for png in $(grep -o '([a-z0-9-]*\.png)' out/report.md | tr -d '()' | sort -u); do
+    [ -s "out/$png" ] || fail "the new report names $png, which is not in out/"
+  done
+}
 case_reproduce_killed_while_writing() {  # the old report or the new one, whole, never a mix
   mkdir out && echo old > out/report.md && echo old > out/old.png
   "$maniac" reproduce --cycles 1 --profile ias -o out > out.txt 2> err.txt &
@@ -258,19 +270,16 @@ case_reproduce_killed_while_writing() {  # the old report or the new one, whole,
   done
   kill -KILL $pid
   wait $pid
-  [ "$(cd out && ls | tr '\n' ' ')" = "old.png report.md " ] || fail "the old report is not whole: $(ls out)"
-  same out/report.md old
-  same out/old.png old
-  # Left to run, the new report takes the old one's place whole: the old
-  # picture it does not draw goes with it; the killed run's folder stays beside.
+  if [ "$(cat out/report.md)" = old ]; then
+    [ "$(cd out && ls | tr '\n' ' ')" = "old.png report.md " ] || fail "the old report is not whole: $(ls out)"
+    same out/old.png old
+  else
+    new_report_whole
+  fi
+  compgen -G 'out.new.*' > /dev/null || fail "killed after its writing window (no folder left beside out): nothing was shown"
+  # Left to run, the new report takes the old one's place whole.
   run 0 "$maniac" reproduce --cycles 1 --profile ias -o out
-  [ ! -e out/old.png ] || fail "the old report's picture is beside the new report"
-  [ -s out/report.html ] || fail "no report.html"
-  local png
-  for png in $(grep -o '([a-z0-9-]*\.png)' out/report.md | tr -d '()' | sort -u); do
-    [ -s "out/$png" ] || fail "the new report names $png, which is not in out/"
-  done
-  compgen -G 'out.new.*' > /dev/null || fail "no sign that the first run was killed inside its writing window"
+  new_report_whole
 }
 
 # ---- memory: refused up front with the figure it would need (D9) ----

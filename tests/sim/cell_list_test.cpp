@@ -125,5 +125,28 @@ TEST(CellListWork, SearchPastTheMarginEqualsBruteForce) {
       }
 }
 
+// Found by fuzz_scene (tests/fuzz/scene/timeout_one_row_more_candidates_than_sites.toml):
+// a gas of one row has no area, so its grid is 2^14 cells by 1, and a point
+// that never fills its list (50 candidates, a dozen sites) searched rings to
+// the grid's ends, each ring stepping over 2 x ring cells outside the grid:
+// O(2^28) steps a point, a timeout under the sanitizers. Now only cells inside
+// the grid are stepped: O(2^14) a point at worst, and the lists as before.
+TEST(CellListWork, AGasOfOneRowStepsOnlyThroughItsCells) {
+  Scene sc = load_scene(home_path("sim/scenes/problem1.toml"));
+  sc.spacing = 2.5;
+  sc.surface = -0.5;
+  sc.gas_top = 2.5;
+  sc.prominence_base = sc.prominence_height = 0.0;
+  sc.expected_points = 0;
+  const State st = make_lattice(sc).state;
+  ASSERT_LT(st.size(), 50u);
+  for (const int count : {8, 50}) {
+    SiteLists lists;
+    const CellListStats w = nearest_by_cell_list(make_geometry(sc), st, count, lists, 1, 4.0 * sc.spacing);
+    EXPECT_EQ(lists.sites, nearest_by_brute_force(make_geometry(sc), st, count).sites) << count;
+    EXPECT_LE(w.cells / static_cast<long long>(st.size()), 4 << 14) << count << " in " << st.size() << " points";
+  }
+}
+
 }  // namespace
 }  // namespace maniac::sim

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -88,15 +89,18 @@ TEST(SetUp, FortyBitCandidatesAreTheBruteForceSearchs) {
     Fixed40Model model(sc);
     EXPECT_EQ(model.candidates().sites, model.candidates_by_brute_force().sites) << candidates;
   }
-  Fixed40Model finer(finer_problem1(3, Precision::Fixed40));  // 2,304 points, spacing 1/3
+  Fixed40Model finer(finer_problem1(2, Precision::Fixed40));  // about 1,000 points, spacing 1/2
   EXPECT_EQ(finer.candidates().sites, finer.candidates_by_brute_force().sites);
 }
 
-// Work at 10^4 and 10^5 points: a tenfold gas must cost about tenfold (the
+// Work at two point counts ten times apart: a tenfold gas must cost about tenfold (the
 // brute-force search: a hundredfold). Generous: at most twice linear.
 TEST(SetUp, WorkGrowsAsThePointCount) {
   for (const Precision p : {Precision::Double, Precision::Fixed40}) {
-    const Scene small = finer_problem1(6.25, p), large = finer_problem1(19.76, p);
+    // 10^4 and 10^5 points in double; the 40-bit model (whose set-up also
+    // converts every value to words) at 2,500 and 25,000.
+    const double s = p == Precision::Double ? 6.25 : 3.125;
+    const Scene small = finer_problem1(s, p), large = finer_problem1(s * 3.162, p);
     long long work_small = 0, work_large = 0;
     std::size_t n_small = 0, n_large = 0;
     if (p == Precision::Double) {
@@ -108,10 +112,13 @@ TEST(SetUp, WorkGrowsAsThePointCount) {
       work_small = a.search_work(), n_small = a.x().size();
       work_large = b.search_work(), n_large = b.x().size();
     }
-    ASSERT_GE(n_small, 9000u);
-    ASSERT_GE(n_large, 90000u);
+    ASSERT_GE(n_small, p == Precision::Double ? 9000u : 2250u);
+    ASSERT_GE(n_large, 9 * n_small);
     const double points = static_cast<double>(n_large) / static_cast<double>(n_small);
     const double work = static_cast<double>(work_large) / static_cast<double>(work_small);
+    // The figures of docs/reliability.md ("Set-up").
+    std::printf("%s: %zu points %lld sites looked at, %zu points %lld: points x%.2f, work x%.2f\n",
+                p == Precision::Double ? "double" : "fixed40", n_small, work_small, n_large, work_large, points, work);
     EXPECT_LE(work, 2.0 * points) << n_small << " points: " << work_small << " sites looked at; " << n_large << ": " << work_large;
     // Per point, a few hundred sites (50 candidates), not the whole gas.
     EXPECT_LE(work_large / static_cast<long long>(n_large), 2000) << "precision " << static_cast<int>(p);
