@@ -32,8 +32,10 @@ double bytes_available() {
   return available;
 }
 
-void check_fits(const Scene& s, std::size_t points) {
-  const double need = bytes_needed(s, points), have = bytes_available();
+void check_fits(const Scene& s, std::size_t points) { check_fits(s, points, bytes_available()); }
+
+void check_fits(const Scene& s, std::size_t points, double have) {
+  const double need = bytes_needed(s, points);
   if (need <= have) return;
   const double gib = 1024.0 * 1024.0 * 1024.0;
   const bool candidates = s.precision != Precision::Modern;

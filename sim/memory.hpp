@@ -19,7 +19,8 @@ double bytes_needed(const Scene& scene, std::size_t points);
 double bytes_available();
 
 // Throws InputError at the scene's candidates (or points) line, naming both
-// figures, when bytes_needed exceeds bytes_available.
+// figures, when bytes_needed exceeds `available` (bytes_available()).
 void check_fits(const Scene& scene, std::size_t points);
+void check_fits(const Scene& scene, std::size_t points, double available);
 
 }  // namespace maniac::sim

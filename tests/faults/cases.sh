@@ -282,6 +282,17 @@ case_reproduce_killed_while_writing() {  # the old report or the new one, whole,
   new_report_whole
 }
 
+case_reproduce_file_size_limit_keeps_the_old_report() {  # a full disk left the old report.md beside new figures
+  mkdir out && echo old > out/report.md
+  trap '' XFSZ
+  ulimit -f 16  # 8 KB: the pictures do not fit, as on a full disk (EFBIG for ENOSPC)
+  run 1 "$maniac" reproduce --cycles 1 --profile ias -o out
+  stderr_has "File too large"
+  [ "$(ls out)" = report.md ] || fail "the old report is not whole: $(ls out)"
+  same out/report.md old
+  ! compgen -G 'out.new.*' > /dev/null || fail "a folder was left beside out: $(ls -d out.new.*)"
+}
+
 # ---- memory: refused up front with the figure it would need (D9) ----
 
 case_lists_that_cannot_fit_are_refused() {  # D9: a bare std::bad_alloc

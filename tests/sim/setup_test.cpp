@@ -4,7 +4,6 @@
 // is refused before any is made, with the figure it would need. Work is
 // counted (sites looked at), never timed.
 #include <gtest/gtest.h>
-#include <sys/resource.h>
 
 #include <cstdio>
 #include <random>
@@ -125,34 +124,20 @@ TEST(SetUp, WorkGrowsAsThePointCount) {
   }
 }
 
-// A limit the test sets for itself, lifted again at the end.
-class DataLimit {
- public:
-  explicit DataLimit(rlim_t bytes) {
-    getrlimit(RLIMIT_DATA, &old_);
-    rlimit lower = old_;
-    lower.rlim_cur = bytes;
-    setrlimit(RLIMIT_DATA, &lower);
-  }
-  ~DataLimit() { setrlimit(RLIMIT_DATA, &old_); }
-
- private:
-  rlimit old_{};
-};
-
 TEST(SetUp, ListsThatCannotFitAreRefusedWithTheirFigure) {
   Scene sc = parse_scene("[neighbours]\ncandidates = 1000\n", "big.toml");
   EXPECT_NEAR(bytes_needed(sc, 10'000'000), 1e7 * (64 + 64 + 4000), 1e6);
-  const DataLimit limit(rlim_t{8} << 30);  // 8 GiB
+  const double limit = 8.0 * (1 << 30);  // 8 GiB (the fault case lists_that_cannot_fit_are_refused sets ulimit -v)
   try {
-    check_fits(sc, 10'000'000);
+    check_fits(sc, 10'000'000, limit);
     FAIL() << "10^7 points with 1,000 candidates fit in 8 GiB";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
                  "big.toml:2:14: error: 10000000 points with 1000 candidates each need at least 38.4 GiB for their lists, more than "
                  "the 8.0 GiB this process may take (expected fewer points (a larger gas.spacing) or fewer candidates)");
   }
-  EXPECT_NO_THROW(check_fits(sc, 100'000));  // 0.4 GiB
+  EXPECT_NO_THROW(check_fits(sc, 100'000, limit));  // 0.4 GiB
+  EXPECT_GT(bytes_available(), 0.0);
 }
 
 }  // namespace
