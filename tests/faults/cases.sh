@@ -247,6 +247,29 @@ case_jobs_sigint_to_the_pool_alone() {  # D15: a SIGINT to the pool alone left i
   stderr_has "interrupted: the running jobs were stopped"
 }
 
+case_stability_outputs_all_or_none() {  # the plots were written, then the report failed: new plots beside no report
+  mkdir -p st/stability.md
+  run 1 "$maniac" bench stability --quick --cases symmetry -o st
+  stderr_is "maniac bench stability: cannot write st/stability.md: it is a folder"
+  [ "$(ls st)" = stability.md ] || fail "a plot was written: $(ls st)"
+  rmdir st/stability.md && echo old > st/stability.md
+  trap '' XFSZ
+  ulimit -f 4  # 2 KB: the report fits, its plot (26 KB) does not
+  run 1 "$maniac" bench stability --quick --cases symmetry -o st
+  stderr_has "File too large"
+  [ "$(ls st)" = stability.md ] || fail "a plot was left: $(ls st)"
+  same st/stability.md old
+}
+
+case_accuracy_report_outputs_all_or_none() {  # the CSV was written, then report.md failed
+  run 0 "$maniac" bench accuracy run --scene "$catalogue/good/tiny.toml" --reference none -o r/1.jsonl
+  run 0 "$maniac" bench jobs merge r --out m.jsonl
+  mkdir -p d/report.md
+  run 1 "$maniac" bench accuracy report m.jsonl --dir d
+  stderr_is "maniac bench accuracy report: cannot write d/report.md: it is a folder"
+  [ "$(ls d)" = report.md ] || fail "a file was written: $(ls d)"
+}
+
 # ---- a report folder replaced whole ----
 
 # out/ holds a new report, whole: report.html, every picture report.md names,
