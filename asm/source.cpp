@@ -1,11 +1,11 @@
 #include "asm/source.hpp"
 
-#include "emulator/atomic_file.hpp"
-#include "emulator/input_limits.hpp"
+#include "emulator/files/atomic_file.hpp"
+#include "emulator/files/input_limits.hpp"
 
 namespace maniac::assembly {
 
-// Through the one reader (emulator/atomic_file.hpp): a folder, a device or
+// Through the one reader (emulator/files/atomic_file.hpp): a folder, a device or
 // pipe and a file larger than a source can be are refused before any of it
 // is read (a regular file of gigabytes was read whole before).
 FileReader disk_reader() {

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/geometry.hpp"
 
 namespace maniac::sim {

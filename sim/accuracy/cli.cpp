@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <memory>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/cli.hpp"
-#include "emulator/input_error.hpp"
-#include "emulator/outputs.hpp"
+#include "emulator/files/input_error.hpp"
+#include "emulator/files/outputs.hpp"
 #include "sim/accuracy/job.hpp"
 #include "sim/accuracy/jobs.hpp"
 #include "sim/accuracy/report.hpp"
@@ -34,7 +34,7 @@ jobs::PoolResult run_list(const std::string& list, int workers, bool resume) {
   return r;
 }
 
-// Every output checked before any work, written together at the end (emulator/outputs.hpp).
+// Every output checked before any work, written together at the end (emulator/files/outputs.hpp).
 void merge_to(const std::string& dir, const std::string& out) {
   Outputs outputs;
   outputs.check(out);

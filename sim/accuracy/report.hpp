@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "emulator/outputs.hpp"
+#include "emulator/files/outputs.hpp"
 #include "sim/accuracy/result.hpp"
 
 namespace maniac::accuracy {

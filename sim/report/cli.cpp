@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "emulator/cli.hpp"
-#include "emulator/input_error.hpp"
-#include "emulator/outputs.hpp"
+#include "emulator/files/input_error.hpp"
+#include "emulator/files/outputs.hpp"
 #include "sim/report/report.hpp"
 
 namespace maniac {

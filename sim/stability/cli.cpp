@@ -5,10 +5,10 @@
 #include <memory>
 #include <sstream>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/cli.hpp"
-#include "emulator/input_error.hpp"
-#include "emulator/outputs.hpp"
+#include "emulator/files/input_error.hpp"
+#include "emulator/files/outputs.hpp"
 #include "sim/report/robustness.hpp"
 #include "sim/stability/report.hpp"
 
@@ -64,7 +64,7 @@ void register_robustness_command(CLI::App& bench) {
     if (a->quick) o.command += " --quick";
     if (a->flow_time > 0) o.command += fmt::format(" --flow-time {}", a->flow_time);
     guarded("bench robustness", [&] {
-      // Checked before the study, written at its end (emulator/outputs.hpp).
+      // Checked before the study, written at its end (emulator/files/outputs.hpp).
       Outputs outputs;
       make_output_folder(a->out);
       outputs.check(a->out + "/robustness.md");
@@ -99,7 +99,7 @@ void register_stability_commands(CLI::App& bench) {
     if (a->emulated_cycles >= 0) command += fmt::format(" --emulated-cycles {}", a->emulated_cycles);
     guarded("bench stability", [&] {
       // The folder and the report checked before the runs; the report and
-      // its plots written together at the end (emulator/outputs.hpp).
+      // its plots written together at the end (emulator/files/outputs.hpp).
       Outputs outputs;
       make_output_folder(a->out);
       outputs.check(a->out + "/stability.md");

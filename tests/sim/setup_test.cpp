@@ -9,8 +9,8 @@
 #include <random>
 #include <string>
 
-#include "emulator/home.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/home.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/cell_list.hpp"
 #include "sim/fixed40.hpp"
 #include "sim/memory.hpp"

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "sim/cell_list.hpp"
 #include "sim/fixed40.hpp"
 #include "sim/neighbours.hpp"
