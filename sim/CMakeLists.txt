@@ -7,12 +7,14 @@ add_library(maniac_sim STATIC
   snapshots.cpp
   scene_word.cpp
   lattice.cpp
+  memory.cpp
   geometry.cpp
   neighbours.cpp
   cell_list.cpp
   forces.cpp
   jacobian.cpp
   fixed40.cpp
+  fixed40_candidates.cpp
   plan.cpp
   surface.cpp
   diagnostics.cpp

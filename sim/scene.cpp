@@ -269,7 +269,11 @@ Scene parse_scene(const std::string& text, const std::string& file, const std::v
   r.require(s.dt > 0 && s.dt <= 1, "time.dt");
   r.require(s.cycles >= 0 && s.cycles <= 10000000, "time.cycles");
 
-  r.read("neighbours", s);
+  const toml::table* nb = r.read("neighbours", s);
+  if (const toml::node* c = nb ? nb->get("candidates") : nullptr) {
+    s.candidates_line = static_cast<int>(c->source().begin.line);
+    s.candidates_column = static_cast<int>(c->source().begin.column);
+  }
   r.require(s.neighbours >= 1 && s.neighbours <= 64, "neighbours.count");
   r.require(s.candidates >= s.neighbours && s.candidates <= 1000, "neighbours.candidates");
   r.require(s.refresh_every >= 1, "neighbours.refresh_every");
