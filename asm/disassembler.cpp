@@ -85,6 +85,12 @@ class Writer {
     std::string out = "; disassembled by maniac disasm\n";
     if (image_.start_word != 0 || image_.start_right)
       out += fmt::format("        .start 0o{:o}:{}\n", image_.start_word, image_.start_right ? 'R' : 'L');
+    // The printout's declarations, as the source gave them (a quote cannot be written in a string).
+    for (const PrintoutShape& p : image_.printout) {
+      const std::string text = format_printout_shape(p);
+      out += text.find('"') == std::string::npos ? fmt::format("        .printout \"{}\"\n", text)
+                                                 : fmt::format("; printout {} cannot be written as a .printout\n", text);
+    }
     // Symbols that cannot be labels (the assembler could not have written them).
     for (const Symbol& s : image_.symbols)
       if (!plain_name(s.name) || s.value >= kMemoryWords)

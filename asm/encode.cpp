@@ -98,6 +98,7 @@ class Encoder {
       case Statement::Kind::Tape:
       case Statement::Kind::Drum:
       case Statement::Kind::Memory: return;
+      case Statement::Kind::Printout: out_.image.printout.push_back(read_printout_shape(s.printout)); return;
       case Statement::Kind::Equ: {
         Value v;
         const SymbolInfo* sym = program_.find(s.equ_name);

@@ -180,6 +180,7 @@ class LayoutPass {
     remember_labels(index);
     switch (s.kind) {
       case Statement::Kind::Labels: return;
+      case Statement::Kind::Printout:
       case Statement::Kind::Equ:
         s.here = here_value(Half::None);
         s.placed = true;

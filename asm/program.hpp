@@ -67,6 +67,7 @@ struct Statement {
     Drum,     // .drum e        what follows goes on the drum from address e
     Memory,   // .memory        back to the Williams memory
     Equ,      // .equ name, e
+    Printout, // .printout "..."  a line the program prints (emulator/printout.hpp), kept in the image
   };
   Kind kind = Kind::Labels;
   int line = 0;  // index into Program::lines
@@ -77,6 +78,7 @@ struct Statement {
   int head_width = 1;
   std::vector<Argument> args;
   std::string equ_name;  // Kind::Equ
+  std::string printout;  // Kind::Printout: the declaration, checked
 
   // Filled by the layout.
   Section section = Section::Memory;

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "asm/notation.hpp"
+#include "emulator/printout.hpp"
 
 namespace maniac::assembly {
 
@@ -46,6 +47,7 @@ constexpr Directive kDirectives[] = {
     {".addr", Statement::Kind::Addr},       {".reserve", Statement::Kind::Reserve}, {".org", Statement::Kind::Org},
     {".left", Statement::Kind::Left},       {".start", Statement::Kind::Start},   {".tape", Statement::Kind::Tape},
     {".drum", Statement::Kind::Drum},       {".memory", Statement::Kind::Memory}, {".equ", Statement::Kind::Equ},
+    {".printout", Statement::Kind::Printout},
 };
 
 class Reader {
@@ -267,6 +269,7 @@ class Reader {
       for (const Directive& d : kDirectives) {
         if (d.name != name) continue;
         if (d.kind == Statement::Kind::Equ) no_labels_here(".equ");
+        if (d.kind == Statement::Kind::Printout) no_labels_here(".printout");
         directive(li, d.kind, column, static_cast<int>(n), args, args_column, std::move(found));
         return;
       }
@@ -440,6 +443,23 @@ class Reader {
       case Statement::Kind::Left:
       case Statement::Kind::Tape:
       case Statement::Kind::Memory: expect_end(); break;
+      case Statement::Kind::Printout: {
+        // The declaration is checked here, where its column is known; the image keeps it.
+        const Token& t = tokens[pos];
+        if (t.kind != Tok::String)
+          throw SyntaxError{t.column, t.width,
+                            fmt::format("expected a declaration in quotes (.printout \"cycle E E1:18 E2:18\"), found {}", show(t))};
+        ++pos;
+        expect_end();
+        try {
+          (void)read_printout_shape(std::string(t.text));
+        } catch (const PrintoutSyntaxError& e) {
+          throw SyntaxError{t.column + 1 + e.column, 1, fmt::format("{} (expected {})", e.what, e.expected)};
+        }
+        s.printout = std::string(t.text);
+        add_statement(std::move(s));
+        return;
+      }
       case Statement::Kind::Equ: {
         const Token& n = tokens[pos];
         if (n.kind != Tok::Identifier)

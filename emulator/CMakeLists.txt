@@ -6,6 +6,7 @@ add_library(maniac_emulator STATIC
   word.cpp
   orders.cpp
   image.cpp
+  printout.cpp
   profile.cpp
   sensitivity.cpp
   toml.cpp

@@ -43,6 +43,12 @@ Image parse_image(const std::string& file_name, std::string contents) {
                   "a letter, '_' or '.', then letters, digits, '_' or '.'");
       image.symbols.push_back({std::string(line.fields[1].text),
                                static_cast<std::uint32_t>(file.octal(line, line.fields[2], 1u << 20, "symbol value"))});
+    } else if (first.text == "printout") {
+      if (line.fields.size() < 2) file.fail(line, "printout line without its declaration", "printout ROLE TAG NAME:SCALE ...");
+      // The declaration as written, its own spacing kept: from its first field to its last.
+      const char* from = line.fields[1].text.data();
+      const char* to = line.fields.back().text.data() + line.fields.back().text.size();
+      image.printout.push_back(parse_printout_shape(std::string(from, to), {file.name(), line.number, line.fields[1].column}));
     } else {
       file.expect_fields(line, 2, "ADDRESS WORD, both octal");
       const auto address = static_cast<std::uint32_t>(file.octal(line, first, kMemoryWords, "address"));
@@ -61,6 +67,7 @@ std::string format_image(const Image& image) {
   if (image.start_word != 0 || image.start_right)
     out += fmt::format("start {} {}\n", octal(image.start_word, 4), image.start_right ? 'R' : 'L');
   for (const auto& s : image.symbols) out += fmt::format("sym {} {}\n", s.name, octal(s.value, 4));
+  for (const auto& p : image.printout) out += "printout " + format_printout_shape(p) + "\n";
   for (std::uint32_t a = 0; a < kMemoryWords; ++a)
     if (image.present.test(a)) out += fmt::format("{} {}\n", octal(a, 4), octal_word(image.words[a]));
   return out;

@@ -3,6 +3,7 @@
 //   maniac-image 1
 //   start 0000 L          ; optional: where control begins (default 0000 L)
 //   sym loop 0012         ; optional: a symbol and its value, for the monitor
+//   printout cycle E E1:18 E2:18   ; optional: a line the program prints (emulator/printout.hpp)
 //   0000 01000100500145   ; address (octal, < 2000) and word (14 octal digits)
 //
 // Words not listed are zero. Each address appears at most once. The full
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "emulator/orders.hpp"
+#include "emulator/printout.hpp"
 #include "emulator/word.hpp"
 
 namespace maniac {
@@ -32,6 +34,7 @@ struct Image {
   std::uint32_t start_word = 0;
   bool start_right = false;
   std::vector<Symbol> symbols;
+  std::vector<PrintoutShape> printout;  // the program's .printout declarations, in source order
 
   void set(std::uint32_t address, Word w) {
     words[address] = w;

@@ -51,6 +51,7 @@ add_subdirectory(stability)
 add_subdirectory(speed)
 add_subdirectory(bad-input)
 add_subdirectory(faults)
+add_subdirectory(docs)
 
 add_subdirectory(emulator/fuzz)
 add_subdirectory(sim/fuzz)

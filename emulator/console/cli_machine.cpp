@@ -159,13 +159,14 @@ int run_command(const RunOptions& o) {
   if (!o.save_state.empty()) outputs.put(o.save_state, format_state(*m));
   outputs.commit();
 
-  if (!o.quiet && !m->printer.output.empty()) {
-    fmt::print("printer output:\n{}", m->printer.output);
-    if (m->printer.output.back() != '\n') fmt::print("\n");
-  }
-  fmt::print("{}", describe_stop(*m, stop));
-  fmt::print("{}", describe_breakdown(*m, sections_of(image.symbols)));
-  if (m->read_around.policy() != ReadAroundPolicy::Off) fmt::print("{}", m->read_around.report(8));
+  // The printer's output alone on stdout (unless it went to --printer-out), as
+  // the printer printed it, so that a redirected printout holds nothing else;
+  // the run's own report on stderr.
+  if (!o.quiet && o.printer_out.empty()) fmt::print("{}", m->printer.output);
+  std::fflush(stdout);
+  fmt::print(stderr, "{}", describe_stop(*m, stop));
+  fmt::print(stderr, "{}", describe_breakdown(*m, sections_of(image.symbols)));
+  if (m->read_around.policy() != ReadAroundPolicy::Off) fmt::print(stderr, "{}", m->read_around.report(8));
   for (const auto& w : m->warnings) fmt::print(stderr, "warning: {}\n", w);
   return exit_code(stop.reason);
 }
@@ -185,7 +186,7 @@ void register_machine_commands(CLI::App& app) {
   add_count(run, "--max-orders", o->max_orders, "Stop after this many orders (0: no limit)", 0, ~std::uint64_t{0} >> 1);
   run->add_option("--max-time", o->max_time, "Stop after this much machine time (90s, 3min, 2h)")->capture_default_str();
   run->add_option("--trace", o->trace, "Write one line per executed order to this file");
-  run->add_option("--printer-out", o->printer_out, "Write the printer's output to this file");
+  run->add_option("--printer-out", o->printer_out, "Write the printer's output to this file (else it goes to standard output)");
   run->add_option("--save-state", o->save_state, "Save the whole machine when it stops");
   run->add_option("--load-state", o->load_state, "Continue from a saved machine instead of an image (limits count from it)");
   run->add_option("--checkpoint", o->checkpoint, "Save the whole machine here every --checkpoint-every orders");
@@ -196,7 +197,10 @@ void register_machine_commands(CLI::App& app) {
   run->add_option("--fault-rate", o->fault_rate, "With --read-around inject: random bit errors per memory access");
   add_count(run, "--seed", o->seed, "Seed of the injected faults", 0, ~std::uint64_t{0});
   run->add_flag("--stop-on-overflow", o->stop_on_overflow, "Stop when an order's result leaves the word");
-  run->add_flag("-q,--quiet", o->quiet, "Do not echo the printer output");
+  run->add_flag("-q,--quiet", o->quiet, "Do not write the printer's output to standard output");
+  run->footer("The printer's output goes to standard output (or --printer-out FILE) exactly as printed; the run's report "
+              "(why it stopped, the machine time by order class and section) to standard error.\n"
+              "Example: maniac run neighbour.img --tape problem1.tape --printer-out problem1.out");
   run->callback([o] {
     const int code = run_command(*o);
     if (code != 0) exit_with(code);

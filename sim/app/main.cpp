@@ -7,6 +7,8 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "emulator/cli.hpp"
 
@@ -42,6 +44,40 @@ bool unknown_command(const CLI::App& app, int argc, char** argv) {
   return true;
 }
 
+// An example line for every command's --help, kept here in one table so that
+// a command without one is seen at a glance (tests/docs: every --help has
+// one). A command whose own footer already gives an example keeps it.
+void add_examples(CLI::App& app, const std::string& path = "") {
+  static const std::vector<std::pair<std::string, std::string>> examples = {
+      {"asm", "maniac asm asm/programs/neighbour.mas -o neighbour.img --listing neighbour.lst"},
+      {"disasm", "maniac disasm neighbour.img -o neighbour_again.mas"},
+      {"monitor", "maniac monitor neighbour.img --tape problem1.tape"},
+      {"native", "maniac native --scene problem1 --cycles 36 --csv problem1.csv"},
+      {"precision", "maniac precision --scene problem1 --cycles 36"},
+      {"reproduce", "maniac reproduce --out out --cycles 100   (then open out/report.html)"},
+      {"bench", "maniac bench robustness --quick"},
+      {"bench skip", "maniac bench skip --rounds 3"},
+      {"bench jobs", "maniac bench jobs run jobs.txt -j 2"},
+      {"bench jobs run", "maniac bench jobs run jobs.txt -j 2"},
+      {"bench jobs merge", "maniac bench jobs merge results -o merged.jsonl"},
+      {"bench accuracy", "maniac bench accuracy --sweep ci --dir out/accuracy"},
+      {"bench accuracy list", "maniac bench accuracy list --sweep ci -o jobs.txt"},
+      {"bench accuracy run", "maniac bench accuracy run --scene problem1 --engine native -o result.jsonl"},
+      {"bench accuracy report", "maniac bench accuracy report merged.jsonl --dir out/accuracy"},
+      {"bench robustness", "maniac bench robustness --quick --out out/robustness"},
+      {"bench stability", "maniac bench stability --quick --out out/stability"},
+      {"bench speed", "maniac bench speed --scene problem1 --cycles 10"},
+  };
+  for (CLI::App* sub : app.get_subcommands({})) {
+    const std::string name = path.empty() ? sub->get_name() : path + " " + sub->get_name();
+    const std::string footer = sub->get_footer();
+    if (footer.find("Example") == std::string::npos)
+      for (const auto& [command, example] : examples)
+        if (command == name) sub->footer(footer.empty() ? "Example: " + example : footer + "\nExample: " + example);
+    add_examples(*sub, name);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -63,6 +99,7 @@ int main(int argc, char** argv) {
   maniac::register_accuracy_commands(*bench);
   maniac::register_stability_commands(*bench);
   maniac::register_speed_commands(*bench);
+  add_examples(app);
   if (unknown_command(app, argc, argv)) return maniac::kExitUsage;
   try {
     app.parse(argc, argv);

@@ -126,6 +126,8 @@ int print_run(const HistoricalProgram& program, const ProgramRun& run, bool quie
 
 }  // namespace
 
+void register_printout_command(CLI::App& app);  // printout_cli.cpp
+
 void register_program_commands(CLI::App& app) {
   // ---- maniac tape ----
   {
@@ -210,6 +212,7 @@ void register_program_commands(CLI::App& app) {
       });
     });
   }
+  register_printout_command(app);
 }
 
 }  // namespace maniac

@@ -7,6 +7,7 @@ add_library(maniac_report STATIC
   document.cpp
   runs.cpp
   statements.cpp
+  sections_front.cpp
   sections_time.cpp
   sections_gas.cpp
   sections_inference.cpp

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <memory>
 
@@ -11,6 +12,23 @@
 #include "sim/report/report.hpp"
 
 namespace maniac {
+
+extern const char* const kVersion;  // the build's own (sim/app/version.cmake), as `maniac --version` prints them
+extern const char* const kCommit;
+
+namespace {
+
+// Now, as the front matter gives it: 2026-12-17 18:20 UTC.
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", &tm);
+  return text;
+}
+
+}  // namespace
 
 void register_report_commands(CLI::App& app) {
   auto o = std::make_shared<report::ReportOptions>();
@@ -24,6 +42,9 @@ void register_report_commands(CLI::App& app) {
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     report::ReportOptions options = *o;
+    options.date = utc_now();
+    options.version = kVersion;
+    options.commit = kCommit;
     // A progress bar with the time left, on the terminal only (stderr, so that
     // the summary line on stdout stays clean); redrawn at most ten times a second.
     const bool tty = isatty(STDERR_FILENO) != 0;

@@ -1,5 +1,6 @@
 #include "sim/report/document.hpp"
 
+#include <cctype>
 #include <stdexcept>
 #include <vector>
 
@@ -64,6 +65,10 @@ pre { padding: .6em .9em; overflow-x: auto; }
 figure { margin: 1.2em 0; }
 figure img { max-width: 100%; border: 1px solid #dde; }
 figcaption { font-size: 13px; color: #555; }
+.box { border: 2px solid #99a; background: #f6f7fb; padding: .2em 1em; margin: 1em 0; }
+.box ul { padding-left: 1.2em; }
+.scroll { overflow-x: auto; }
+@media (max-width: 640px) { body { font-size: 14px; margin: 1em auto; padding: 0 .6em; } table { font-size: 12px; } }
 )";
 
 }  // namespace
@@ -130,6 +135,24 @@ void Document::code(std::vector<std::string> lines) {
   blocks.push_back(std::move(b));
 }
 
+void Document::box(std::string title, std::vector<std::string> lines) {
+  Block b;
+  b.kind = Block::Kind::Box;
+  b.text = std::move(title);
+  b.lines = std::move(lines);
+  blocks.push_back(std::move(b));
+}
+
+std::string anchor(const std::string& heading) {
+  std::string out;
+  for (char c : heading) {
+    if (std::isalnum(static_cast<unsigned char>(c))) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    else if ((c == ' ' || c == '-') && !out.empty() && out.back() != '-') out += '-';
+  }
+  while (!out.empty() && out.back() == '-') out.pop_back();
+  return out;
+}
+
 void Document::list(std::vector<std::string> items) {
   Block b;
   b.kind = Block::Kind::List;
@@ -170,6 +193,10 @@ std::string to_markdown(const Document& doc) {
       case Block::Kind::List:
         for (const std::string& l : b.lines) md += "- " + l + "\n";
         break;
+      case Block::Kind::Box:
+        md += "> **" + b.text + "**\n>\n";
+        for (const std::string& l : b.lines) md += "> - " + l + "\n";
+        break;
     }
   }
   return md;
@@ -181,7 +208,7 @@ std::string to_html(const Document& doc, const std::map<std::string, std::string
     switch (b.kind) {
       case Block::Kind::Heading: {
         const std::string h = std::to_string(b.level);
-        body += "<h" + h + ">" + inline_markup(b.text) + "</h" + h + ">\n";
+        body += "<h" + h + " id=\"" + anchor(b.text) + "\">" + inline_markup(b.text) + "</h" + h + ">\n";
         break;
       }
       case Block::Kind::Paragraph: body += "<p>" + inline_markup(b.text) + "</p>\n"; break;
@@ -193,7 +220,7 @@ std::string to_html(const Document& doc, const std::map<std::string, std::string
         break;
       }
       case Block::Kind::Table: {
-        body += "<table>\n";
+        body += "<div class=\"scroll\"><table>\n";
         const auto row = [&](const std::vector<std::string>& cells, const char* tag) {
           body += "<tr>";
           for (std::size_t c = 0; c < cells.size(); ++c)
@@ -202,7 +229,7 @@ std::string to_html(const Document& doc, const std::map<std::string, std::string
         };
         row(b.header, "th");
         for (const auto& r : b.rows) row(r, "td");
-        body += "</table>\n";
+        body += "</table></div>\n";
         break;
       }
       case Block::Kind::Code:
@@ -215,9 +242,15 @@ std::string to_html(const Document& doc, const std::map<std::string, std::string
         for (const std::string& l : b.lines) body += "<li>" + inline_markup(l) + "</li>\n";
         body += "</ul>\n";
         break;
+      case Block::Kind::Box:
+        body += "<div class=\"box\"><p><strong>" + inline_markup(b.text) + "</strong></p>\n<ul>\n";
+        for (const std::string& l : b.lines) body += "<li>" + inline_markup(l) + "</li>\n";
+        body += "</ul></div>\n";
+        break;
     }
   }
-  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + escape(doc.title) + "</title>\n<style>" + kStyle +
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" + escape(doc.title) + "</title>\n<style>" + kStyle +
          "</style>\n</head>\n<body>\n" + body + "</body>\n</html>\n";
 }
 

@@ -2,7 +2,8 @@
 // figures, code and lists, each section's numbers already formatted into
 // cells. One renderer writes it as Markdown (report.md), one as a
 // self-contained HTML page (report.html); neither reads the other's output.
-// Text may carry **bold**, `code` and [links](file).
+// Text may carry **bold**, `code` and [links](file); a link to #name goes to
+// the heading whose text makes that name (lower case, blanks as '-').
 #pragma once
 
 #include <map>
@@ -12,7 +13,7 @@
 namespace maniac::report {
 
 struct Block {
-  enum class Kind { Heading, Paragraph, Table, Figure, Code, List };
+  enum class Kind { Heading, Paragraph, Table, Figure, Code, List, Box };
   Kind kind = Kind::Paragraph;
   int level = 0;                       // Heading: 1-3
   std::string text;                    // Heading, Paragraph; Figure: the caption
@@ -20,7 +21,7 @@ struct Block {
   std::vector<std::string> header;     // Table
   std::vector<bool> right;             // Table: right-aligned columns (numbers)
   std::vector<std::vector<std::string>> rows;  // Table
-  std::vector<std::string> lines;      // Code, List
+  std::vector<std::string> lines;      // Code, List, Box (its lines; `text` its title)
 };
 
 struct Document {
@@ -35,7 +36,10 @@ struct Document {
   void figure(std::string caption, std::string file);
   void code(std::vector<std::string> lines);
   void list(std::vector<std::string> items);
+  void box(std::string title, std::vector<std::string> lines);  // a framed list: the findings
 };
+
+std::string anchor(const std::string& heading);  // the #name of a heading
 
 std::string to_markdown(const Document& doc);
 // `images`: file name -> PNG bytes, for every figure; throws std::runtime_error for one it lacks.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -112,32 +113,38 @@ ReportResult make_report(const ReportOptions& o) {
   const std::vector<Picture> gas = gas_pictures(in, tangled);
   pictures.insert(pictures.end(), gas.begin(), gas.end());
 
+  // The sections first, into the body: the front matter's findings are made from their numbers.
   ReportResult result;
-  Document doc;
-  doc.title = "The 1953 computation on an emulated MANIAC I";
-  doc.heading(1, doc.title);
+  Document body;
   std::vector<std::string> programs;
   for (const HistoricalProgram* p : historical_programs())
     programs.push_back(fmt::format("the {} (asm/programs/{}) on {}", p->info().title, p->info().source, fmt::join(p->info().scenes, ", ")));
-  doc.paragraph(fmt::format("Produced by `maniac reproduce --cycles {} --profile {}`: {}; each run on the emulator under each profile ({}) for "
-                            "{} cycles, beside the native 40-bit model (word for word) and the double-precision reference.",
-                            o.cycles, o.profile, fmt::join(programs, "; "), fmt::join(in.profiles, ", "), o.cycles));
-  machine_time_section(in, doc, result);
-  inference_section(in, doc, result);
-  figure1_section(in, doc, pictures, result);
-  {
-    RobustnessOptions ro;
-    ro.threads = std::max(1, o.jobs);
-    ro.command = "maniac reproduce (reduced; maniac bench robustness for the full study)";
-    robustness_section(study_robustness(ro), doc);
-  }
-  gas_section(in, doc, tangled);
-  comparison_section(in, doc, result);
-  memory_section(in, doc);
-  doc.heading(2, "Files");
-  std::vector<std::string> listed = {"report.md, and report.html: the same, the pictures inline"};
+  body.heading(2, "What was run");
+  body.paragraph(fmt::format("{}; each run on the emulator under each profile ({}) for {} cycles, beside the native 40-bit model (word for "
+                             "word) and the double-precision reference.",
+                             fmt::join(programs, "; "), fmt::join(in.profiles, ", "), o.cycles));
+  machine_time_section(in, body, result);
+  inference_section(in, body, result);
+  figure1_section(in, body, pictures, result);
+  RobustnessOptions ro;
+  ro.threads = std::max(1, o.jobs);
+  ro.command = "maniac reproduce (reduced; maniac bench robustness for the full study)";
+  const Robustness robustness = study_robustness(ro);
+  robustness_section(robustness, body);
+  gas_section(in, body, tangled);
+  comparison_section(in, body, result);
+  memory_section(in, body);
+  glossary_section(body);
+  body.heading(2, "Files");
+  std::vector<std::string> listed = {"report.md, and report.html: the same, with every picture inline (report.html alone is the whole report)"};
   for (const Picture& p : pictures) listed.push_back(fmt::format("[{}]({}) ({} x {})", p.name, p.name, p.width, p.height));
-  doc.list(listed);
+  body.list(listed);
+
+  Document doc;
+  doc.title = "The 1953 Ulam-Pasta gas computation on an emulated MANIAC I";
+  result.findings = findings_lines(result, robustness, in.profiles.front());
+  front_section(o, result.findings, doc);
+  doc.blocks.insert(doc.blocks.end(), std::make_move_iterator(body.blocks.begin()), std::make_move_iterator(body.blocks.end()));
 
   std::map<std::string, std::string> by_name;
   for (const Picture& p : pictures) by_name[p.name] = p.png;
@@ -158,6 +165,7 @@ ReportResult make_report(const ReportOptions& o) {
   replace_folder(o.out, files);
   result.files.insert(result.files.begin(), {path("report.md"), path("report.html")});
   result.markdown = md;
+  result.document = std::move(doc);
   return result;
 }
 

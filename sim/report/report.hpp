@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/report/document.hpp"
+
 namespace maniac::report {
 
 struct ReportOptions {
@@ -18,6 +20,8 @@ struct ReportOptions {
   int cycles = 100;
   std::string profile = "all";  // a profile name, or all (maniac, ias)
   int jobs = 2;                 // runs at once
+  // The front matter's: when the run was made and by which build (`maniac --version`); empty: not given.
+  std::string date, version, commit;
   // Called as the work goes on (from the runs' threads, one call at a time):
   // (share of the work done, 0-1; the run that advanced it).
   std::function<void(double, const std::string&)> progress;
@@ -75,6 +79,8 @@ struct ReportResult {
   std::vector<ClassColumn> classes;
   std::vector<Figure1Row> figure1;
   SpeedFit fit;
+  std::vector<std::string> findings;  // the front matter's box, a line each
+  Document document;                  // what report.md and report.html were rendered from
 };
 
 ReportResult make_report(const ReportOptions& options);  // throws std::runtime_error / InputError

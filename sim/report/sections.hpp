@@ -9,6 +9,7 @@
 
 #include "sim/report/document.hpp"
 #include "sim/report/report.hpp"
+#include "sim/report/robustness.hpp"
 #include "sim/report/runs.hpp"
 
 namespace maniac::report {
@@ -29,6 +30,14 @@ struct ReportInput {
   const Run& find(const std::string& scene, const std::string& profile) const;
 };
 
+// ---- sections_front.cpp ----
+// The findings box: about five lines, each made from the numbers of `result`
+// (timing, bands, fit, words) and the robustness study, under `profile`.
+std::vector<std::string> findings_lines(const ReportResult& result, const Robustness& robustness, const std::string& profile);
+// The title, the citation, the run's date, version and commit, and the findings.
+void front_section(const ReportOptions& options, const std::vector<std::string>& findings, Document& doc);
+void glossary_section(Document& doc);
+
 // ---- sections_time.cpp ----
 std::vector<TimingRow> timing_rows(const std::vector<Run>& runs);
 std::vector<TimingBand> timing_bands(const std::vector<TimingRow>& rows);
@@ -36,6 +45,8 @@ std::vector<ClassColumn> class_columns(const std::vector<Run>& runs);
 std::vector<Picture> time_pictures(const ReportInput& in);
 void machine_time_section(const ReportInput& in, Document& doc, ReportResult& result);
 // ---- sections_inference.cpp ----
+// A description of the reported minutes fits when its rms relative residual is at most this.
+inline constexpr double kFitTolerance = 0.15;
 SpeedFit fit_speed(const std::vector<Run>& runs, const std::string& profile);
 void inference_section(const ReportInput& in, Document& doc, ReportResult& result);
 

@@ -123,11 +123,11 @@ void inference_section(const ReportInput& in, Document& doc, ReportResult& resul
   std::string verdict;
   if (fit.points.size() < 3) {
     verdict = "With fewer than three programs the two descriptions cannot be told apart.";
-  } else if (fit.rms_alone <= 0.15) {
+  } else if (fit.rms_alone <= kFitTolerance) {
     verdict = fmt::format("One speed factor fits every program within {:.0f}% (rms): the reported minutes are consistent with the machine "
                           "being {} times as slow as the profile, or the profile right and every 1953 program as much slower than ours.",
                           100 * fit.rms_alone, num(fit.f_alone, 2));
-  } else if (fit.rms <= 0.15 && fit.c > 0 && fit.f > 0) {
+  } else if (fit.rms <= kFitTolerance && fit.c > 0 && fit.f > 0) {
     verdict = fmt::format("One speed factor does not fit (rms {:.0f}%), but a factor {} with a shared {} s a cycle does (rms {:.0f}%): the "
                           "programs support a fixed per-cycle cost outside the computation, such as {} characters of output a cycle at "
                           "the printer's speed.",

@@ -123,12 +123,30 @@ void machine_time_section(const ReportInput& in, Document& doc, ReportResult& re
                             "holds the tape and the first forces; a program whose cycles differ only in their data times one); the total is "
                             "of those cycles.",
                             fmt::join(reported, "; ")));
-  doc.table({"method", "scene", "profile", "cycles run", "min/cycle", "reported", "ratio", "total of the cycles run (min)",
-             "100 cycles at this rate (h)"},
-            "lllrrrrrr");
-  for (const TimingRow& t : result.timing)
-    doc.row({t.program, t.scene, t.profile, fmt::format("{}", t.cycles), num(t.minutes, 3), fmt::format("{:.0f}", t.reported),
-             num(t.minutes / t.reported, 3), num(t.total_minutes, 1), num(t.minutes * 100 / 60, 2)});
+  // One row a program and scene, the profiles side by side.
+  {
+    std::vector<std::string> head = {"method", "scene", "cycles run", "reported (min)"};
+    std::string align = "llrr";
+    for (const std::string& p : in.profiles)
+      for (const char* what : {"min a cycle", "/ reported", "total (min)"}) head.push_back(fmt::format("{}: {}", p, what)), align += 'r';
+    doc.table(head, align);
+    for (const TimingRow& first : result.timing) {
+      if (first.profile != in.profiles.front()) continue;
+      std::vector<std::string> row = {first.program, first.scene, fmt::format("{}", first.cycles), fmt::format("{:g}", first.reported)};
+      for (const std::string& p : in.profiles) {
+        const auto t = std::find_if(result.timing.begin(), result.timing.end(), [&](const TimingRow& r) {
+          return r.program == first.program && r.scene == first.scene && r.profile == p;
+        });
+        if (t == result.timing.end()) {
+          row.insert(row.end(), {"-", "-", "-"});
+          continue;
+        }
+        if (t->cycles != first.cycles) row[2] += fmt::format(" ({}: {})", p, t->cycles);
+        row.insert(row.end(), {num(t->minutes, 3), num(t->minutes / t->reported, 3), num(t->total_minutes, 1)});
+      }
+      doc.row(row);
+    }
+  }
   result.bands = timing_bands(result.timing);
   if (!result.bands.empty()) {
     doc.paragraph("**The estimate as a band.** Where more than one program runs a scene, the most tightly coded one is the central "
@@ -145,8 +163,8 @@ void machine_time_section(const ReportInput& in, Document& doc, ReportResult& re
   doc.figure("Machine time per cycle by program section, against the reported 3 and 2 minutes (dashed)", "time-by-section.png");
 
   doc.heading(2, "Where the time goes");
-  doc.paragraph("Seconds a cycle by order class (orders a cycle in brackets), over the cycles each program times (the tables below say "
-                "which). \"fetch\" is the order-pair fetches.");
+  doc.paragraph("Seconds a cycle by order class (orders a cycle in brackets), over the cycles each program times (the table below says "
+                "which); in seconds, not minutes, because most classes take a small part of a minute. \"fetch\" is the order-pair fetches.");
   {
     std::vector<std::string> head = {"class"};
     std::string align = "l";
@@ -166,15 +184,45 @@ void machine_time_section(const ReportInput& in, Document& doc, ReportResult& re
     for (const ClassColumn& col : result.classes) total.push_back(fmt::format("{:.3f}", col.total_seconds));
     doc.row(total);
   }
-  doc.paragraph("By program section (the programs' `sec_` labels):");
-  for (const Run& r : in.runs) {
-    doc.paragraph(fmt::format("**{}**, {}:", r.label(), r.breakdown_of));
-    doc.table({"section", "s/cycle", "orders/cycle", "share"}, "lrrr");
-    const double per = 1.0 / std::max(1, r.timed_cycles), total = static_cast<double>(r.breakdown.total());
-    for (const SectionTime& s : r.sections) {
-      if (s.orders == 0) continue;
-      doc.row({s.name, fmt::format("{:.3f}", static_cast<double>(s.time) * per / 1e9), fmt::format("{:.0f}", static_cast<double>(s.orders) * per),
-               fmt::format("{:.1f}%", 100.0 * static_cast<double>(s.time) / total)});
+  // One row a program, scene and section, the profiles side by side (the
+  // orders a cycle are the profile's only when the runs differ: their words match).
+  doc.paragraph("By program section (the programs' `sec_` labels), seconds a cycle and the section's share of the cycle, likewise in "
+                "seconds:");
+  {
+    std::vector<std::string> head = {"method", "scene", "cycles timed", "section", "orders a cycle"};
+    std::string align = "lllll";
+    align.back() = 'r';
+    for (const std::string& p : in.profiles) head.push_back(fmt::format("{}: s a cycle", p)), head.push_back(fmt::format("{}: share", p)), align += "rr";
+    doc.table(head, align);
+    for (const Run& r : in.runs) {
+      if (r.profile != in.profiles.front()) continue;
+      std::vector<const Run*> by_profile;
+      for (const std::string& p : in.profiles) {
+        const auto it = std::find_if(in.runs.begin(), in.runs.end(),
+                                     [&](const Run& o) { return o.pc.program == r.pc.program && o.scene_name == r.scene_name && o.profile == p; });
+        by_profile.push_back(it == in.runs.end() ? nullptr : &*it);
+      }
+      for (const SectionTime& s : r.sections) {
+        if (s.orders == 0) continue;
+        const double orders = static_cast<double>(s.orders) / std::max(1, r.timed_cycles);
+        std::string orders_cell = fmt::format("{:.0f}", orders);
+        std::vector<std::string> row = {r.pc.program, r.scene_name, r.breakdown_of, s.name, ""};
+        for (const Run* o : by_profile) {
+          const auto t = o == nullptr ? r.sections.end()
+                                      : std::find_if(o->sections.begin(), o->sections.end(), [&](const SectionTime& x) { return x.name == s.name; });
+          if (o == nullptr || t == o->sections.end()) {
+            row.insert(row.end(), {"-", "-"});
+            continue;
+          }
+          const double per = 1.0 / std::max(1, o->timed_cycles);
+          const double o_orders = static_cast<double>(t->orders) * per;
+          if (fmt::format("{:.0f}", o_orders) != fmt::format("{:.0f}", orders)) orders_cell += fmt::format(" ({}: {:.0f})", o->profile, o_orders);
+          row.push_back(fmt::format("{:.3f}", static_cast<double>(t->time) * per / 1e9));
+          row.push_back(fmt::format("{:.1f}%", 100.0 * static_cast<double>(t->time) / static_cast<double>(o->breakdown.total())));
+        }
+        row[4] = orders_cell;
+        doc.row(row);
+      }
     }
   }
 }

@@ -21,7 +21,7 @@ target_link_libraries(emulator_tests PRIVATE maniac_emulator gmpxx gmp)
 add_executable(make_order_cases make_order_cases.cpp)
 target_link_libraries(make_order_cases PRIVATE maniac_emulator gmpxx gmp)
 
-maniac_test(machine_state_tests state_test.cpp formats_test.cpp profile_test.cpp machine_test.cpp)
+maniac_test(machine_state_tests state_test.cpp formats_test.cpp profile_test.cpp machine_test.cpp printout_test.cpp)
 target_link_libraries(machine_state_tests PRIVATE maniac_emulator)
 
 # emulator/atomic_file with its own fsync, which sees what is flushed and when.

@@ -113,7 +113,7 @@ TEST_F(RunCheckpoint, InterruptSavesWholeFilesOrNone) {
   run.signal(SIGINT);
   const Ended stopped = run.wait();
   ASSERT_EQ(stopped.code, 130) << stopped.err;  // interrupted
-  EXPECT_NE(stopped.out.find("stopped: interrupted"), std::string::npos) << stopped.out;
+  EXPECT_NE(stopped.err.find("stopped: interrupted"), std::string::npos) << stopped.err;  // the run's report goes to stderr
   EXPECT_EQ(read("stopped.state"), read("ck.state"));  // both saved at the interrupt
   const Ended resumed = maniac({"run", "--resume", "stopped.state", "-q", "--save-state", "resumed.state"});
   ASSERT_EQ(resumed.code, 0) << resumed.err;

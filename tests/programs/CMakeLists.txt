@@ -21,3 +21,7 @@ target_link_libraries(neighbour_tight_tests PRIVATE maniac_programs)
 # The Metropolis program (asm/programs/metropolis.mas) against its 40-bit model and the double reference.
 maniac_test(metropolis_program_tests metropolis_test.cpp)
 target_link_libraries(metropolis_program_tests PRIVATE maniac_programs)
+
+# `maniac printout`'s decoder on real runs of the programs, against their models.
+maniac_test(printout_program_tests printout_test.cpp)
+target_link_libraries(printout_program_tests PRIVATE maniac_programs)

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -21,6 +22,7 @@
 #include "sim/report/document.hpp"
 #include "sim/report/plot.hpp"
 #include "sim/report/sections.hpp"
+#include "sim/report/statements.hpp"
 
 namespace maniac::report {
 namespace {
@@ -33,21 +35,21 @@ fs::path scratch(const std::string& what) {
   return dir;
 }
 
-std::string table_row(const std::string& md, const std::string& start) {
-  std::istringstream in(md);
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind(start, 0) == 0) return line;
-  return "";
-}
 
-std::vector<std::string> cells_of(const std::string& row) {
-  std::vector<std::string> cells;
-  std::istringstream in(row.substr(1));
-  for (std::string cell; std::getline(in, cell, '|');) cells.push_back(cell);
-  return cells;
+// The Document's table with a column so headed, and a row by its first cells.
+const Block* table_headed(const Document& doc, const std::string& column) {
+  for (const Block& b : doc.blocks)
+    if (b.kind == Block::Kind::Table && std::find(b.header.begin(), b.header.end(), column) != b.header.end()) return &b;
+  return nullptr;
 }
-
-std::string three(double v) { return fmt::format("{:.3f}", v); }
+std::size_t column_of(const Block& table, const std::string& column) {
+  return static_cast<std::size_t>(std::find(table.header.begin(), table.header.end(), column) - table.header.begin());
+}
+std::vector<std::string> row_of(const Block& table, const std::vector<std::string>& first) {
+  for (const auto& row : table.rows)
+    if (std::equal(first.begin(), first.end(), row.begin())) return row;
+  return {};
+}
 
 // The PNG's size as cairo decodes it; {-1, -1} when it does not decode.
 std::pair<int, int> png_size(const std::string& bytes) {
@@ -76,6 +78,9 @@ class ThreeCycles : public ::testing::Test {
     ReportOptions o;
     o.out = dir_->string();
     o.cycles = 3;
+    o.date = "2031-02-03 04:05 UTC";
+    o.version = "9.8";
+    o.commit = "0123456789ab";
     shares_ = new std::vector<double>;
     o.progress = [](double share, const std::string&) { shares_->push_back(share); };
     result_ = new ReportResult(make_report(o));
@@ -178,8 +183,86 @@ TEST_F(ThreeCycles, NeighbourNumbersMatchTheTraces) {
     EXPECT_DOUBLE_EQ(row.total_minutes, sum / 60e9) << scene;
     EXPECT_EQ(row.reported, 3.0);
   }
-  // The rendered table shows those numbers.
-  EXPECT_NE(table_row(result_->markdown, "| neighbour | problem1 | maniac | 3 |"), "");
+  // The table shows those numbers: one row a program and scene, the profiles side by side.
+  const Block* table = table_headed(result_->document, "maniac: min a cycle");
+  ASSERT_NE(table, nullptr);
+  const std::vector<std::string> row = row_of(*table, {"neighbour", "problem1"});
+  ASSERT_FALSE(row.empty());
+  EXPECT_EQ(row[2], "3");
+  EXPECT_EQ(row[column_of(*table, "maniac: min a cycle")], num(timing_row(*result_, "neighbour", "problem1", "maniac").minutes, 3));
+  EXPECT_EQ(row[column_of(*table, "ias: min a cycle")], num(timing_row(*result_, "neighbour", "problem1", "ias").minutes, 3));
+}
+
+// One table a quantity: the machine time a cycle and the time by section each
+// once, every program and scene a row of it, every profile its columns.
+TEST_F(ThreeCycles, OneTableAQuantityWithTheProfilesAsColumns) {
+  int time_tables = 0, section_tables = 0;
+  for (const Block& b : result_->document.blocks) {
+    if (b.kind != Block::Kind::Table) continue;
+    time_tables += std::find(b.header.begin(), b.header.end(), "maniac: min a cycle") != b.header.end();
+    section_tables += std::find(b.header.begin(), b.header.end(), "section") != b.header.end();
+  }
+  EXPECT_EQ(time_tables, 1);
+  EXPECT_EQ(section_tables, 1);
+  const Block* table = table_headed(result_->document, "maniac: min a cycle");
+  ASSERT_NE(table, nullptr);
+  std::size_t pairs = 0;
+  for (const TimingRow& t : result_->timing) pairs += t.profile == "maniac";
+  EXPECT_EQ(table->rows.size(), pairs);
+  for (const TimingRow& t : result_->timing) {
+    const std::vector<std::string> row = row_of(*table, {t.program, t.scene});
+    ASSERT_FALSE(row.empty()) << t.program << " " << t.scene;
+    EXPECT_EQ(row[column_of(*table, t.profile + ": min a cycle")], num(t.minutes, 3)) << t.program << " " << t.profile;
+    EXPECT_EQ(row[column_of(*table, t.profile + ": / reported")], num(t.minutes / t.reported, 3)) << t.program << " " << t.profile;
+  }
+  // The sections: the seconds a cycle of each profile's run, from its own ledger.
+  const Block* sections = table_headed(result_->document, "maniac: s a cycle");
+  ASSERT_NE(sections, nullptr);
+  for (const ClassColumn& c : result_->classes) EXPECT_FALSE(c.seconds.empty());
+  EXPECT_GE(sections->rows.size(), 8u);
+}
+
+// The first screen: the source cited, the run's date, version and commit, and
+// the findings box, whose lines are the result's.
+TEST_F(ThreeCycles, TheFirstScreenSaysWhoWhatWhenAndTheFindings) {
+  const std::vector<Block>& b = result_->document.blocks;
+  ASSERT_GE(b.size(), 4u);
+  EXPECT_EQ(b[0].kind, Block::Kind::Heading);
+  EXPECT_NE(b[0].text.find("Ulam-Pasta"), std::string::npos);
+  for (const char* part : {"S. Ulam and J. Pasta", "Heuristic Studies in Problems of Mathematical Physics on High Speed Computing Machines",
+                           "LA-1557 (1953)", "section 2"})
+    EXPECT_NE(b[1].text.find(part), std::string::npos) << part;
+  for (const char* part : {"2031-02-03 04:05 UTC", "maniac 9.8", "commit 0123456789ab", "--cycles 3"})
+    EXPECT_NE(b[2].text.find(part), std::string::npos) << part << " in " << b[2].text;
+  ASSERT_EQ(b[3].kind, Block::Kind::Box);
+  EXPECT_EQ(b[3].lines, result_->findings);
+  EXPECT_GE(result_->findings.size(), 4u);
+  EXPECT_LE(result_->findings.size(), 6u);
+  EXPECT_NE(result_->findings[0].find(num(result_->bands.at(0).low, 2)), std::string::npos) << result_->findings[0];
+  // The glossary the front matter points to, in both renderings.
+  const std::string html = read_file((*dir_ / "report.html").string());
+  EXPECT_NE(html.find("<a href=\"#glossary\">"), std::string::npos);
+  EXPECT_NE(html.find("<h2 id=\"glossary\">Glossary</h2>"), std::string::npos);
+  for (const char* term : {"**order class**", "**add-type**", "**fetch**", "**profile**", "**read-around**", "**2J <= 0**", "**E1, E2**",
+                           "**cycle**"})
+    EXPECT_NE(result_->markdown.find(term), std::string::npos) << term;
+}
+
+// report.html can be shared alone: no path of the machine it was made on, no
+// picture it does not carry, and a page that fits a small screen.
+TEST_F(ThreeCycles, TheReportNamesNoAbsolutePathAndFetchesNoPicture) {
+  const std::string html = read_file((*dir_ / "report.html").string());
+  for (const std::string* text : {&html, static_cast<const std::string*>(&result_->markdown)}) {
+    EXPECT_EQ(text->find(dir_->string()), std::string::npos);
+    EXPECT_EQ(text->find(fs::temp_directory_path().string() + "/"), std::string::npos);
+    EXPECT_EQ(text->find(home_path("")), std::string::npos);
+  }
+  for (std::size_t at = html.find("<img"); at != std::string::npos; at = html.find("<img", at + 1)) {
+    const std::size_t src = html.find("src=\"", at);
+    ASSERT_NE(src, std::string::npos);
+    EXPECT_EQ(html.compare(src + 5, 22, "data:image/png;base64,"), 0) << html.substr(at, 80);
+  }
+  EXPECT_NE(html.find("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"), std::string::npos);
 }
 
 // The Jacobian run's cycle 1 (the "Where the time goes" total) and its time
@@ -246,6 +329,55 @@ TEST(Report, AnUnwritableFolderIsAnError) {
   fs::remove(file);
 }
 
+// The findings box follows its numbers: each verdict turns when the number
+// under it crosses, and each number shown is the one given.
+TEST(Findings, FollowTheNumbers) {
+  ReportResult r;
+  r.timing = {{"neighbour", "problem1", "maniac", 100, 4.15, 3, 415},
+              {"neighbour_tight", "problem1", "maniac", 100, 0.95, 3, 95},
+              {"jacobian", "jacobian", "maniac", 71, 0.30, 2, 21},
+              {"metropolis", "metropolis", "maniac", 100, 0.89, 3, 89}};
+  r.bands = {{"problem1", "maniac", "neighbour_tight", "neighbour", 0.95, 4.15, 3, 2}};
+  r.fit.profile = "maniac";
+  r.fit.points.resize(4);
+  r.fit.f_alone = 1.9, r.fit.rms_alone = 0.67, r.fit.f = 0.52, r.fit.c = 138, r.fit.rms = 0.12;
+  Robustness rob;
+  rob.runs.resize(20);
+  rob.statements.resize(4);
+  rob.overall = {{20, 20}, {3, 20}, {0, 20}, {20, 20}};
+  rob.findings = {{"time of the minimum", 2.0, 1.0, 3.0, ""}, {"the smallest E1/E2", 0.50, 0.49, 0.52, "dt"}};
+  const auto line = [&](std::size_t k) { return findings_lines(r, rob, "maniac").at(k); };
+  ASSERT_EQ(findings_lines(r, rob, "maniac").size(), 5u);
+  EXPECT_NE(line(0).find("0.95 min (neighbour_tight) to 4.15 min (neighbour)"), std::string::npos) << line(0);
+  EXPECT_NE(line(0).find("inside the band, 64% of the way"), std::string::npos) << line(0);
+  r.bands[0].reported = 0.5;
+  EXPECT_NE(line(0).find("below the band (the tightest program is 1.90 times"), std::string::npos) << line(0);
+  r.bands[0].reported = 5;
+  EXPECT_NE(line(0).find("above the band"), std::string::npos) << line(0);
+  EXPECT_NE(line(1).find("jacobian (jacobian) 0.30 min a cycle against the reported 2 (6.7 times less)"), std::string::npos) << line(1);
+  EXPECT_NE(line(1).find("metropolis (metropolis) 0.89 min"), std::string::npos) << line(1);
+  EXPECT_EQ(line(1).find("neighbour_tight"), std::string::npos) << line(1);  // in the band's line already
+  r.timing[2].minutes = 2.6;
+  EXPECT_NE(line(1).find("2.60 min a cycle against the reported 2 (1.3 times more)"), std::string::npos) << line(1);
+  EXPECT_NE(line(2).find("one speed factor for all does not fit (f = 1.90, rms residual 67%)"), std::string::npos) << line(2);
+  EXPECT_NE(line(2).find("shared by all fits (f = 0.52, C = 2.30 min, rms residual 12%)"), std::string::npos) << line(2);
+  r.fit.rms_alone = 0.1, r.fit.rms = 0.4;
+  EXPECT_NE(line(2).find("one speed factor for all fits"), std::string::npos) << line(2);
+  EXPECT_NE(line(2).find("shared by all does not fit"), std::string::npos) << line(2);
+  r.fit.rms = 0.1, r.fit.c = -5;
+  EXPECT_NE(line(2).find("shared by all does not fit"), std::string::npos) << line(2);  // a negative cost is no description
+  EXPECT_NE(line(3).find("0 words differ over 4 runs."), std::string::npos) << line(3);
+  r.differing_words = 7;
+  EXPECT_NE(line(3).find("7 words differ"), std::string::npos) << line(3);
+  EXPECT_NE(line(4).find("Over 20 readings"), std::string::npos) << line(4);
+  EXPECT_NE(line(4).find("the smallest E1/E2 is 0.5 (from 0.49 to 0.52, 6% of it)"), std::string::npos) << line(4);
+  EXPECT_NE(line(4).find("of its 4 statements about E1/E2, 2 hold on every reading, 1 on some and 1 on none"), std::string::npos) << line(4);
+  rob.findings[1].high = 9;
+  EXPECT_NE(line(4).find("time of the minimum is 2"), std::string::npos) << line(4);
+  rob.overall[2].pass = 20;
+  EXPECT_NE(line(4).find("3 hold on every reading, 1 on some and 0 on none"), std::string::npos) << line(4);
+}
+
 TEST(Document, MarkdownAndHtmlFromTheSameBlocks) {
   Document doc;
   doc.title = "t";
@@ -261,7 +393,7 @@ TEST(Document, MarkdownAndHtmlFromTheSameBlocks) {
                               "    180 s = x\n\n![A picture](p.png)\n\n- one\n- [two](p.png)\n");
   const std::string html = to_html(doc, {{"p.png", "PNG"}});
   EXPECT_NE(html.find("<title>t</title>"), std::string::npos);
-  EXPECT_NE(html.find("<h1>Title</h1>"), std::string::npos);
+  EXPECT_NE(html.find("<h1 id=\"title\">Title</h1>"), std::string::npos);
   EXPECT_NE(html.find("<strong>bold</strong>"), std::string::npos);
   EXPECT_NE(html.find("<code>code</code> &amp; &lt;less&gt;."), std::string::npos);
   EXPECT_NE(html.find("<tr><th>a</th><th class=\"r\">b</th></tr>"), std::string::npos);
