@@ -33,7 +33,7 @@ std::string utc_now() {
 void register_report_commands(CLI::App& app) {
   auto o = std::make_shared<report::ReportOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "reproduce", "Run problem 1, problem 2 and the Jacobian scene on the emulator under each profile and write DIR/report.md, DIR/report.html and their figures");
+      "reproduce", "Run every historical program on its scenes under each profile and write DIR/report.md, DIR/report.html (the whole report, its pictures inline) and the pictures");
   cmd->add_option("-o,--out", o->out, "Output folder (default: out), replaced as a whole: it may hold only a report");
   cmd->add_option("--cycles", o->cycles, "Cycles of each run (default: 100)")->check(CLI::Range(1, 100000));
   cmd->add_option("--profile", o->profile, "Machine profile, or all (default)");
@@ -79,7 +79,7 @@ void register_report_commands(CLI::App& app) {
       exit_with(kExitBadInput);  // 1 for bad input and unwritable outputs
     } catch (const std::runtime_error& e) {
       if (tty) fmt::print(stderr, "\n");
-      say_error(fmt::format("{}\n", e.what()));
+      say_error(fmt::format("maniac reproduce: {}\n", e.what()));
       exit_with(kExitBadInput);  // 1 for bad input and unwritable outputs
     }
   });

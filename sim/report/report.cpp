@@ -2,7 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -77,6 +82,26 @@ std::vector<Run> run_all(const std::vector<RunRequest>& work, const ReportOption
   return runs;
 }
 
+// The output folder can be made or replaced: checked before any run, so that
+// a bad --out costs nothing. The new report is made beside it (replace_folder),
+// so its parent must take a new folder: one is made there and removed.
+void check_out_folder(const std::string& out) {
+  namespace fs = std::filesystem;
+  const auto fail = [&](const std::string& why) { throw std::runtime_error(fmt::format("--out {}: {}", out, why)); };
+  fs::path dir = fs::path(out).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  std::error_code ec;
+  const auto status = fs::symlink_status(dir, ec);
+  if (fs::exists(status) && !fs::is_directory(status)) fail("it is a file, not a folder (expected a folder the report can make or replace)");
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  if (!fs::exists(parent, ec)) fail(fmt::format("the folder {} does not exist (expected the report's folder in one that does)", parent.string()));
+  if (!fs::is_directory(parent, ec)) fail(fmt::format("{} is not a folder (expected the report's folder in one)", parent.string()));
+  std::string probe = (parent / ".maniac-check-XXXXXX").string();
+  if (::mkdtemp(probe.data()) == nullptr)
+    fail(fmt::format("cannot make a folder in {}: {} (expected a folder this user can write)", parent.string(), std::strerror(errno)));
+  ::rmdir(probe.c_str());
+}
+
 }  // namespace
 
 const Run& ReportInput::find(const std::string& scene, const std::string& profile) const {
@@ -87,6 +112,7 @@ const Run& ReportInput::find(const std::string& scene, const std::string& profil
 
 ReportResult make_report(const ReportOptions& o) {
   ReportInput in{o, profile_list(o.profile), {}, {}};  // a bad profile name fails before any work
+  check_out_folder(o.out);                            // so does a folder that cannot be written
   for (int c : kSnapshotCycles)
     if (c <= o.cycles) in.snapshot_cycles.push_back(c);
   if (o.cycles < kSnapshotCycles.back()) in.snapshot_cycles.push_back(o.cycles);

@@ -55,9 +55,11 @@ std::vector<std::string> findings_lines(const ReportResult& r, const Robustness&
   const SpeedFit& f = r.fit;
   if (!f.points.empty())
     out.push_back(fmt::format("**What the reported minutes imply** ({} programs, profile {}): one speed factor for all {} (f = {}, rms "
-                              "residual {:.0f}%); a factor with a cost a cycle shared by all {} (f = {}, C = {} min, rms residual {:.0f}%).",
+                              "residual {:.1f}%); a factor with a cost a cycle shared by all {} (f = {}, C = {} min, rms residual {:.1f}%; "
+                              "a description fits within {:.0f}%).",
                               f.points.size(), f.profile, fits(f.rms_alone, f.points.size() >= 3), num(f.f_alone, 2), 100 * f.rms_alone,
-                              fits(f.rms, f.points.size() >= 3 && f.f > 0 && f.c > 0), num(f.f, 2), num(f.c / 60, 2), 100 * f.rms));
+                              fits(f.rms, f.points.size() >= 3 && f.f > 0 && f.c > 0), num(f.f, 2), num(f.c / 60, 2), 100 * f.rms,
+                              100 * kFitTolerance));
   out.push_back(fmt::format("**The emulator against its 40-bit models**: {} words differ over {} runs{}.", r.differing_words, r.timing.size(),
                             r.stopped ? " (a run stopped early)" : ""));
   // The quantity that moves least over the readings (relative range), and the statements' tally.
@@ -68,16 +70,23 @@ std::vector<std::string> findings_lines(const ReportResult& r, const Robustness&
     if (std::isfinite(s) && (steady == nullptr || s < spread)) steady = &q, spread = s;
   }
   int all = 0, some = 0, none = 0;
-  for (const Share& s : rob.overall) (s.pass == s.total && s.total > 0 ? all : s.pass > 0 ? some : none)++;
+  std::vector<std::string> everywhere;  // the statements that hold on every reading, by their first words
+  for (std::size_t k = 0; k < rob.overall.size(); ++k) {
+    const Share& s = rob.overall[k];
+    (s.pass == s.total && s.total > 0 ? all : s.pass > 0 ? some : none)++;
+    if (s.pass == s.total && s.total > 0 && k < rob.statements.size() && !rob.statements[k].text.empty())
+      everywhere.push_back("\"" + rob.statements[k].text.substr(0, rob.statements[k].text.find_first_of(":.")) + "\"");
+  }
   if (steady != nullptr || !rob.overall.empty())
-    out.push_back(fmt::format("**Over {} readings of what LA-1557 leaves open**: {}of its {} statements about E1/E2, {} hold on every "
-                              "reading, {} on some and {} on none.",
+    out.push_back(fmt::format("**Over {} readings of what LA-1557 leaves open**: {}of its {} statements about E1/E2, {} {} on every "
+                              "reading{}, {} on some and {} on none.",
                               rob.runs.size(),
                               steady == nullptr ? ""
                                                 : fmt::format("{} is {} (from {} to {}, {:.0f}% of it); ", steady->quantity,
                                                               fmt::format("{:.3g}", steady->median), fmt::format("{:.3g}", steady->low),
                                                               fmt::format("{:.3g}", steady->high), 100 * spread),
-                              rob.statements.size(), all, some, none));
+                              rob.statements.size(), all, all == 1 ? "holds" : "hold",
+                              everywhere.empty() ? "" : fmt::format(" ({})", fmt::join(everywhere, "; ")), some, none));
   return out;
 }
 

@@ -317,6 +317,34 @@ TEST(Report, AnInterruptedRunLeavesNoFiles) {
   EXPECT_FALSE(fs::exists(dir));
 }
 
+// A bad --out is refused before any run, in one plain line naming it.
+TEST(Report, AnUnwritableOutIsRefusedBeforeAnyRun) {
+  const auto refusal = [](const std::string& out) {
+    ReportOptions o;
+    o.out = out;
+    o.cycles = 1;
+    o.profile = "maniac";
+    int calls = 0;
+    o.progress = [&](double, const std::string&) { ++calls; };
+    std::string what;
+    try {
+      make_report(o);
+    } catch (const std::runtime_error& e) {
+      what = e.what();
+    }
+    EXPECT_EQ(calls, 0) << out;
+    return what;
+  };
+  EXPECT_EQ(refusal("/nonexistent-maniac/x/out"),
+            "--out /nonexistent-maniac/x/out: the folder /nonexistent-maniac/x does not exist (expected the report's folder in one that does)");
+  const fs::path file = scratch("a-file");
+  write_file_atomically(file.string(), "x");
+  EXPECT_EQ(refusal(file.string()), "--out " + file.string() + ": it is a file, not a folder (expected a folder the report can make or replace)");
+  EXPECT_EQ(refusal((file / "out").string()), "--out " + (file / "out").string() + ": " + file.string() + " is not a folder (expected the report's folder in one)");
+  fs::remove(file);
+  EXPECT_EQ(refusal("/proc/maniac-out").rfind("--out /proc/maniac-out: cannot make a folder in /proc: ", 0), 0u);
+}
+
 TEST(Report, AnUnwritableFolderIsAnError) {
   const fs::path file = scratch("file");
   write_file_atomically(file.string(), "not a folder");
@@ -343,7 +371,7 @@ TEST(Findings, FollowTheNumbers) {
   r.fit.f_alone = 1.9, r.fit.rms_alone = 0.67, r.fit.f = 0.52, r.fit.c = 138, r.fit.rms = 0.12;
   Robustness rob;
   rob.runs.resize(20);
-  rob.statements.resize(4);
+  rob.statements = {{"It starts positive: sidewise", ""}, {"Then downward.", ""}, {"It rises again", ""}, {"Regular (Figure 1)", ""}};
   rob.overall = {{20, 20}, {3, 20}, {0, 20}, {20, 20}};
   rob.findings = {{"time of the minimum", 2.0, 1.0, 3.0, ""}, {"the smallest E1/E2", 0.50, 0.49, 0.52, "dt"}};
   const auto line = [&](std::size_t k) { return findings_lines(r, rob, "maniac").at(k); };
@@ -359,8 +387,8 @@ TEST(Findings, FollowTheNumbers) {
   EXPECT_EQ(line(1).find("neighbour_tight"), std::string::npos) << line(1);  // in the band's line already
   r.timing[2].minutes = 2.6;
   EXPECT_NE(line(1).find("2.60 min a cycle against the reported 2 (1.3 times more)"), std::string::npos) << line(1);
-  EXPECT_NE(line(2).find("one speed factor for all does not fit (f = 1.90, rms residual 67%)"), std::string::npos) << line(2);
-  EXPECT_NE(line(2).find("shared by all fits (f = 0.52, C = 2.30 min, rms residual 12%)"), std::string::npos) << line(2);
+  EXPECT_NE(line(2).find("one speed factor for all does not fit (f = 1.90, rms residual 67.0%)"), std::string::npos) << line(2);
+  EXPECT_NE(line(2).find("shared by all fits (f = 0.52, C = 2.30 min, rms residual 12.0%; a description fits within 15%)"), std::string::npos) << line(2);
   r.fit.rms_alone = 0.1, r.fit.rms = 0.4;
   EXPECT_NE(line(2).find("one speed factor for all fits"), std::string::npos) << line(2);
   EXPECT_NE(line(2).find("shared by all does not fit"), std::string::npos) << line(2);
@@ -371,11 +399,14 @@ TEST(Findings, FollowTheNumbers) {
   EXPECT_NE(line(3).find("7 words differ"), std::string::npos) << line(3);
   EXPECT_NE(line(4).find("Over 20 readings"), std::string::npos) << line(4);
   EXPECT_NE(line(4).find("the smallest E1/E2 is 0.5 (from 0.49 to 0.52, 6% of it)"), std::string::npos) << line(4);
-  EXPECT_NE(line(4).find("of its 4 statements about E1/E2, 2 hold on every reading, 1 on some and 1 on none"), std::string::npos) << line(4);
+  EXPECT_NE(line(4).find("of its 4 statements about E1/E2, 2 hold on every reading (\"It starts positive\"; \"Regular (Figure 1)\"), 1 on some and 1 on none"), std::string::npos) << line(4);
   rob.findings[1].high = 9;
   EXPECT_NE(line(4).find("time of the minimum is 2"), std::string::npos) << line(4);
   rob.overall[2].pass = 20;
-  EXPECT_NE(line(4).find("3 hold on every reading, 1 on some and 0 on none"), std::string::npos) << line(4);
+  EXPECT_NE(line(4).find("3 hold on every reading (\"It starts positive\"; \"It rises again\"; \"Regular (Figure 1)\"), 1 on some and 0 on none"),
+            std::string::npos) << line(4);
+  rob.overall = {{20, 20}, {0, 20}, {0, 20}, {0, 20}};
+  EXPECT_NE(line(4).find("1 holds on every reading (\"It starts positive\"), 0 on some and 3 on none"), std::string::npos) << line(4);
 }
 
 TEST(Document, MarkdownAndHtmlFromTheSameBlocks) {
