@@ -16,3 +16,12 @@ maniac_cli_test(reproduce_unwritable_out 1
 
 # Every command's --help has an example line (the table in sim/app/main.cpp, or the command's own footer).
 add_test(NAME docs.help_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_test.sh $<TARGET_FILE:maniac>)
+
+# `maniac run`: standard output holds the printer's output alone (sum.img prints
+# one word), the run's report goes to standard error; with --printer-out,
+# standard output stays empty.
+add_test(NAME cli.run_printer_alone_on_stdout
+         COMMAND sh -c "out=$(\"$1\" run \"$2\" 2> err.txt) && [ \"$out\" = 00000000000003 ] && grep -q '^stopped: halt at 0002 R' err.txt && \
+out=$(\"$1\" run \"$2\" --printer-out printed.txt 2> /dev/null) && [ -z \"$out\" ] && [ \"$(cat printed.txt)\" = 00000000000003 ]"
+                 sh $<TARGET_FILE:maniac> ${cli}/sum.img
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
