@@ -15,6 +15,7 @@
 namespace maniac {
 extern const char* const kVersion;  // the build's own (sim/app/version.cmake)
 extern const char* const kCommit;
+void set_report_build(const char* version, const char* commit);  // sim/report/cli.cpp: the report's front matter names them
 }  // namespace maniac
 
 namespace {
@@ -93,6 +94,7 @@ int main(int argc, char** argv) {
   maniac::register_assembler_commands(app);
   maniac::register_sim_commands(app);
   maniac::register_program_commands(app);
+  maniac::set_report_build(maniac::kVersion, maniac::kCommit);
   maniac::register_report_commands(app);
   CLI::App* bench = app.add_subcommand("bench", "Measure: accuracy against run time, stability under stress, emulator speed");
   bench->require_subcommand(1);

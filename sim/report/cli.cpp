@@ -13,10 +13,12 @@
 
 namespace maniac {
 
-extern const char* const kVersion;  // the build's own (sim/app/version.cmake), as `maniac --version` prints them
-extern const char* const kCommit;
-
 namespace {
+
+// The build's version and commit as `maniac --version` prints them, given by
+// main (sim/app/version.cmake makes them for the executable alone, so the
+// library does not name them: a test linking it has none).
+std::string build_version, build_commit;
 
 // Now, as the front matter gives it: 2026-12-17 18:20 UTC.
 std::string utc_now() {
@@ -29,6 +31,11 @@ std::string utc_now() {
 }
 
 }  // namespace
+
+void set_report_build(const char* version, const char* commit) {
+  build_version = version;
+  build_commit = commit;
+}
 
 void register_report_commands(CLI::App& app) {
   auto o = std::make_shared<report::ReportOptions>();
@@ -43,8 +50,8 @@ void register_report_commands(CLI::App& app) {
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     report::ReportOptions options = *o;
     options.date = utc_now();
-    options.version = kVersion;
-    options.commit = kCommit;
+    options.version = build_version;
+    options.commit = build_commit;
     // A progress bar with the time left, on the terminal only (stderr, so that
     // the summary line on stdout stays clean); redrawn at most ten times a second.
     const bool tty = isatty(STDERR_FILENO) != 0;

@@ -190,8 +190,7 @@ void machine_time_section(const ReportInput& in, Document& doc, ReportResult& re
                 "seconds:");
   {
     std::vector<std::string> head = {"method", "scene", "cycles timed", "section", "orders a cycle"};
-    std::string align = "lllll";
-    align.back() = 'r';
+    std::string align = "llllr";
     for (const std::string& p : in.profiles) head.push_back(fmt::format("{}: s a cycle", p)), head.push_back(fmt::format("{}: share", p)), align += "rr";
     doc.table(head, align);
     for (const Run& r : in.runs) {
