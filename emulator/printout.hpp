@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "emulator/word.hpp"
 
 namespace maniac {

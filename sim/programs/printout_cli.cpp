@@ -8,10 +8,10 @@
 #include <memory>
 
 #include "asm/assembler.hpp"
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/cli.hpp"
 #include "emulator/image.hpp"
-#include "emulator/input_error.hpp"
+#include "emulator/files/input_error.hpp"
 #include "emulator/printout.hpp"
 #include "sim/programs/program.hpp"
 

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "emulator/home.hpp"
+#include "emulator/files/home.hpp"
 #include "emulator/printout.hpp"
 #include "sim/programs/program.hpp"
 #include "sim/scene.hpp"
