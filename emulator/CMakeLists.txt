@@ -2,6 +2,7 @@ add_library(maniac_emulator STATIC
   word.cpp
   orders.cpp
   image.cpp
+  printout.cpp
   profile.cpp
   sensitivity.cpp
   devices.cpp

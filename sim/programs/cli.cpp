@@ -130,6 +130,8 @@ int print_run(const HistoricalProgram& program, const ProgramRun& run, bool quie
 
 }  // namespace
 
+void register_printout_command(CLI::App& app);  // printout_cli.cpp
+
 void register_program_commands(CLI::App& app) {
   // ---- maniac tape ----
   {
@@ -236,6 +238,7 @@ void register_program_commands(CLI::App& app) {
       });
     });
   }
+  register_printout_command(app);
 }
 
 }  // namespace maniac

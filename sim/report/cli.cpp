@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <memory>
 
@@ -14,10 +15,34 @@
 
 namespace maniac {
 
+namespace {
+
+// The build's version and commit as `maniac --version` prints them, given by
+// main (sim/app/version.cmake makes them for the executable alone, so the
+// library does not name them: a test linking it has none).
+std::string build_version, build_commit;
+
+// Now, as the front matter gives it: 2026-12-17 18:20 UTC.
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", &tm);
+  return text;
+}
+
+}  // namespace
+
+void set_report_build(const char* version, const char* commit) {
+  build_version = version;
+  build_commit = commit;
+}
+
 void register_report_commands(CLI::App& app) {
   auto o = std::make_shared<report::ReportOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "reproduce", "Run problem 1, problem 2 and the Jacobian scene on the emulator under each profile and write DIR/report.md, DIR/report.html and their figures");
+      "reproduce", "Run every historical program on its scenes under each profile and write DIR/report.md, DIR/report.html (the whole report, its pictures inline) and the pictures");
   cmd->add_option("-o,--out", o->out, "Output folder (default: out), replaced as a whole: it may hold only a report");
   cmd->add_option("--cycles", o->cycles, "Cycles of each run (default: 100)")->check(CLI::Range(1, 100000));
   cmd->add_option("--profile", o->profile, "Machine profile, or all (default)");
@@ -37,6 +62,9 @@ void register_report_commands(CLI::App& app) {
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     report::ReportOptions options = *o;
+    options.date = utc_now();
+    options.version = build_version;
+    options.commit = build_commit;
     // A progress bar with the time left, on the terminal only (stderr, so that
     // the summary line on stdout stays clean); redrawn at most ten times a second.
     const bool tty = isatty(STDERR_FILENO) != 0;

@@ -3,12 +3,18 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <deque>
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -84,6 +90,26 @@ std::vector<Run> run_all(const std::vector<RunRequest>& work, const ReportOption
   return runs;
 }
 
+// The output folder can be made or replaced: checked before any run, so that
+// a bad --out costs nothing. The new report is made beside it (replace_folder),
+// so its parent must take a new folder: one is made there and removed.
+void check_out_folder(const std::string& out) {
+  namespace fs = std::filesystem;
+  const auto fail = [&](const std::string& why) { throw std::runtime_error(fmt::format("--out {}: {}", out, why)); };
+  fs::path dir = fs::path(out).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  std::error_code ec;
+  const auto status = fs::symlink_status(dir, ec);
+  if (fs::exists(status) && !fs::is_directory(status)) fail("it is a file, not a folder (expected a folder the report can make or replace)");
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  if (!fs::exists(parent, ec)) fail(fmt::format("the folder {} does not exist (expected the report's folder in one that does)", parent.string()));
+  if (!fs::is_directory(parent, ec)) fail(fmt::format("{} is not a folder (expected the report's folder in one)", parent.string()));
+  std::string probe = (parent / ".maniac-check-XXXXXX").string();
+  if (::mkdtemp(probe.data()) == nullptr)
+    fail(fmt::format("cannot make a folder in {}: {} (expected a folder this user can write)", parent.string(), std::strerror(errno)));
+  ::rmdir(probe.c_str());
+}
+
 }  // namespace
 
 const Run& ReportInput::find(const std::string& scene, const std::string& profile) const {
@@ -99,6 +125,7 @@ bool is_report_file(const std::string& name) {
 
 ReportResult make_report(const ReportOptions& o) {
   ReportInput in{o, profile_list(o.profile), {}, {}};  // a bad profile name fails before any work
+  check_out_folder(o.out);                            // so does a folder that cannot be written
   for (int c : kSnapshotCycles)
     if (c <= o.cycles) in.snapshot_cycles.push_back(c);
   if (o.cycles < kSnapshotCycles.back()) in.snapshot_cycles.push_back(o.cycles);
@@ -162,35 +189,42 @@ ReportResult make_report(const ReportOptions& o) {
   const std::vector<Picture> gas = gas_pictures(in, tangled);
   pictures.insert(pictures.end(), gas.begin(), gas.end());
 
+  // The sections first, into the body: the front matter's findings are made from their numbers.
   ReportResult result;
-  Document doc;
-  doc.title = "The 1953 computation on an emulated MANIAC I";
-  doc.heading(1, doc.title);
+  Document body;
   std::vector<std::string> programs;
   for (const HistoricalProgram* p : historical_programs())
     programs.push_back(fmt::format("the {} (asm/programs/{}) on {}", p->info().title, p->info().source, fmt::join(p->info().scenes, ", ")));
-  doc.paragraph(fmt::format("Produced by `maniac reproduce --cycles {} --profile {}`: {}; each run on the emulator under each profile ({}) for "
-                            "{} cycles, beside the native 40-bit model (word for word) and the double-precision reference.",
-                            o.cycles, o.profile, fmt::join(programs, "; "), fmt::join(in.profiles, ", "), o.cycles));
+  body.heading(2, "What was run");
+  body.paragraph(fmt::format("{}; each run on the emulator under each profile ({}) for {} cycles, beside the native 40-bit model (word for "
+                             "word) and the double-precision reference.",
+                             fmt::join(programs, "; "), fmt::join(in.profiles, ", "), o.cycles));
   if (!own.empty()) {
-    doc.paragraph("Scenes given with `--scene`, beside the report's own (their rows and pictures follow the report's):");
+    body.paragraph("Scenes given with `--scene`, beside the report's own (their rows and pictures follow the report's):");
     std::vector<std::string> notes;
     for (const OwnScene& s : own) notes.push_back(s.note);
-    doc.list(notes);
-    for (const Picture& p : native) doc.figure(fmt::format("{}: the native reference's points at cycles {}", p.name, fmt::join(in.snapshot_cycles, ", ")), p.name);
+    body.list(notes);
+    for (const Picture& p : native) body.figure(fmt::format("{}: the native reference's points at cycles {}", p.name, fmt::join(in.snapshot_cycles, ", ")), p.name);
   }
-  machine_time_section(in, doc, result);
-  inference_section(in, doc, result);
-  figure1_section(in, doc, pictures, robustness, result);
-  robustness_section(robustness, doc);
-  gas_section(in, doc, tangled);
-  comparison_section(in, doc, result);
-  memory_section(in, doc);
-  doc.heading(2, "Files");
-  std::vector<std::string> listed = {"report.md, and report.html: the same, the pictures inline"};
+  machine_time_section(in, body, result);
+  inference_section(in, body, result);
+  figure1_section(in, body, pictures, robustness, result);
+  robustness_section(robustness, body);
+  gas_section(in, body, tangled);
+  comparison_section(in, body, result);
+  memory_section(in, body);
+  glossary_section(body);
+  body.heading(2, "Files");
+  std::vector<std::string> listed = {"report.md, and report.html: the same, with every picture inline (report.html alone is the whole report)"};
   for (const Picture& p : pictures)
     listed.push_back(fmt::format("[{}]({}) ({} x {}), its numbers [{}]({})", p.name, p.name, p.width, p.height, csv_name(p.name), csv_name(p.name)));
-  doc.list(listed);
+  body.list(listed);
+
+  Document doc;
+  doc.title = "The 1953 Ulam-Pasta gas computation on an emulated MANIAC I";
+  result.findings = findings_lines(result, robustness, in.profiles.front());
+  front_section(o, result.findings, doc);
+  doc.blocks.insert(doc.blocks.end(), std::make_move_iterator(body.blocks.begin()), std::make_move_iterator(body.blocks.end()));
 
   std::map<std::string, std::string> by_name;
   for (const Picture& p : pictures) by_name[p.name] = p.png;
@@ -214,6 +248,7 @@ ReportResult make_report(const ReportOptions& o) {
   snapshot_files.commit();
   result.files.insert(result.files.begin(), {path("report.md"), path("report.html")});
   result.markdown = md;
+  result.document = std::move(doc);
   return result;
 }
 
