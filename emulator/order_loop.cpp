@@ -129,6 +129,7 @@ Stop Machine::run(const RunLimits& limits) {
   resume_past_breakpoint_ = true;
   resume_cell_ = &cells_[control];
   const bool reading_around = read_around.policy() != ReadAroundPolicy::Off;
+  if (reading_around) read_around.clock_at(clock);  // the loop's cheap path takes the clock as never going back
   if (needs_instrumented_loop() || (reading_around && shortest_order(profile_) == 0)) return execute<Loop::Instrumented>(limits);
   const std::uint64_t end_orders = limits.max_orders ? orders + limits.max_orders : 0;
   const Nanoseconds end_time = limits.max_time ? clock + limits.max_time : 0;
@@ -137,6 +138,7 @@ Stop Machine::run(const RunLimits& limits) {
   // read-around, the instrumented loop does: some thousands of orders).
   if (shortest_order(profile_) > 0) {
     Stop stop = reading_around ? execute<Loop::FencedReadAround>(limits) : execute<Loop::Fenced>(limits);
+    if (reading_around) read_around.clock_at(clock);
     if (stop.reason != StopReason::None) return stop;
   }
   if (reading_around) {

@@ -38,25 +38,12 @@ ReadAround::ReadAround(const Profile& profile, ReadAroundPolicy policy, double e
       rng_(seed == 0 ? 0x9e3779b97f4a7c15ull : seed) {
   spot_limit_.fill(profile.read_around_limit);
   for (std::uint32_t a : profile.weak_spots) spot_limit_[a] = profile.weak_spot_limit;
-  spot_limit_[kOffRaster] = std::numeric_limits<std::uint32_t>::max();  // never fails, never reported
   round_.fill(-1);
-  for (std::uint32_t a = 0; a < kMemoryWords; ++a) {
-    Neighbourhood& n = neighbours_[a];
-    const int row = static_cast<int>(a / kSide), col = static_cast<int>(a % kSide);
-    std::size_t k = 0;
-    for (int dr = -1; dr <= 1; ++dr)
-      for (int dc = -1; dc <= 1; ++dc) {
-        const int r = row + dr, c = col + dc;
-        if ((dr == 0 && dc == 0) || r < 0 || c < 0 || r >= static_cast<int>(kSide) || c >= static_cast<int>(kSide)) continue;
-        n.spot[k++] = static_cast<std::uint16_t>(r * static_cast<int>(kSide) + c);
-      }
-    n.first_visit = static_cast<Nanoseconds>(n.spot[0]) * spot_period_;
-    n.last_visit = static_cast<Nanoseconds>(n.spot[k - 1]) * spot_period_;
-    for (; k < n.spot.size(); ++k) n.spot[k] = static_cast<std::uint16_t>(kOffRaster);
-  }
+  lane_limit_.fill(kLaneRoom);
+  for (std::uint32_t s = 0; s < kMemoryWords; ++s) lane_limit_[lane_of(s)] = static_cast<std::uint16_t>(std::min(spot_limit_[s], kLaneRoom));
+  thr_.fill(std::numeric_limits<Nanoseconds>::min());
   until_error_ = draw_gap();
 }
-
 // splitmix64: small, fast, and its whole state is one word we can save.
 std::uint64_t ReadAround::next_random() {
   std::uint64_t z = (rng_ += 0x9e3779b97f4a7c15ull);
@@ -75,51 +62,202 @@ std::uint64_t ReadAround::draw_gap() {
   return gap > 1e18 ? std::uint64_t{1000000000000000000} : static_cast<std::uint64_t>(gap);
 }
 
-// Spot s is regenerated at s * period + n * raster; its last visit n is the
-// raster's round if the beam has passed s in it, else the round before (-1
-// before the first). The division is done once a round, here; the clock
-// keeps to one round for some hundred accesses.
-Nanoseconds ReadAround::enter_round(Nanoseconds clock) {
-  round_now_ = clock / raster_;
-  round_start_ = round_now_ * raster_;
-  return clock % raster_;  // (a clock before 0, never the machine's, is taken as the division takes it)
+namespace {
+std::int64_t floor_div(std::int64_t x, std::int64_t y) { return x / y - (x % y < 0); }
+}  // namespace
+
+// Spot s is regenerated at s * period + n * raster: an access at `clock`
+// finds it in round floor((clock - s * period) / raster) (-1 before its first
+// visit). Row q's spots are passed together, from q * 32 * period into a round
+// to 31 periods later.
+
+// A spot's lane and spill closed as its record: the round it counted, the
+// count, whether it failed in it; and its worst so far.
+void ReadAround::fold(std::uint32_t s, std::int64_t round) {
+  std::uint16_t& lane = lanes_[lane_of(s)];
+  const std::uint32_t n = lane + spill_[s];
+  if (n == 0) return;
+  worst_[s] = std::max(worst_[s], n);
+  disturbed_[s] = n;
+  round_[s] = round;
+  failed_[s] = failed_lanes_[lane_of(s)] != 0;
+  lane = 0;
+  spills_ -= spill_[s] != 0;
+  spill_[s] = 0;
+  failed_lanes_[lane_of(s)] = 0;
 }
 
-// The accesses certain to make no spot fail: a spot below its limit takes
-// its limit less its count before it can fail; one failed in its round
-// cannot fail again in it, and a new round gives it its whole limit back.
-// (Signed 64-bit sums, no branches: the loop is cheap enough to run every
-// few hundred accesses.)
-std::uint64_t ReadAround::room() const {
-  std::int64_t least = std::numeric_limits<std::uint32_t>::max();
-  for (std::uint32_t s = 0; s < kMemoryWords; ++s) {
-    const std::int64_t limit = spot_limit_[s];
-    const std::int64_t left = limit - (failed_[s] ? 0 : static_cast<std::int64_t>(disturbed_[s]));
-    least = std::min(least, left);
+// The row's spots closed in `round`, but for the `keep` columns.
+void ReadAround::fold_row(unsigned row, std::int64_t round, std::uint32_t keep) {
+  const std::uint16_t* lane = &lanes_[lane_of(row * kSide)];
+  for (unsigned c = 0; c < kSide; ++c)
+    if ((lane[c] | spill_[row * kSide + c]) != 0 && !((keep >> c) & 1)) fold(row * kSide + c, round);
+}
+
+// Row `row` as it must be for an access at `clock` in `column` or a column
+// beside it: a round of the regenerator finished over the row since it was
+// last brought up to date is folded; in a round in progress over the row,
+// the spots the regenerator has passed of the three columns are folded one
+// by one (the row's early columns). Returns the clock before which the row
+// needs nothing more: its next round's start, or `clock` while one is in
+// progress over it.
+Nanoseconds ReadAround::bring_up_to_date(unsigned row, unsigned column, Nanoseconds clock) {
+  const Nanoseconds first = static_cast<Nanoseconds>(row * kSide) * spot_period_;  // the row's first spot into a round
+  const Nanoseconds span = static_cast<Nanoseconds>(kSide - 1) * spot_period_;
+  std::int64_t l = lane_round_[row];
+  Nanoseconds start = (l + 1) * raster_ + first;  // round l + 1's pass over the row
+  if (clock >= start + span) {
+    fold_row(row, l, early_[row]);
+    early_[row] = 0;
+    ++l;
+    start += raster_;
+    if (clock >= start + span) {  // more rounds went by
+      fold_row(row, l, 0);
+      l = floor_div(clock - first - span, raster_);
+      start = (l + 1) * raster_ + first;
+    }
+    lane_round_[row] = l;
+    if (later_[row]) [[unlikely]] reseed(row);
   }
-  return static_cast<std::uint64_t>(std::max<std::int64_t>(least, 0));
+  if (clock < start) return start;
+  for (unsigned c = column == 0 ? 0 : column - 1; c <= column + 1 && c < kSide; ++c)
+    if (clock >= start + static_cast<Nanoseconds>(c) * spot_period_ && !((early_[row] >> c) & 1)) {
+      fold(row * kSide + c, l);
+      early_[row] |= std::uint32_t{1} << c;
+    }
+  if (later_[row]) [[unlikely]] reseed(row);
+  return clock;
 }
 
-// The access with every test, as the model has always made it; then the room again.
-std::optional<SpotFailure> ReadAround::access_exact(std::uint32_t address, Nanoseconds into, std::vector<BitError>& errors) {
-  ++accesses_;
-  std::optional<SpotFailure> failure;
-  for (const std::uint16_t spot : neighbours_[address].spot) {
-    if (spot == kOffRaster) break;
-    touch(spot, into >= static_cast<Nanoseconds>(spot) * spot_period_ ? round_now_ : round_now_ - 1);
-    const std::uint32_t d = disturbed_[spot];
-    if (d > spot_limit_[spot] && !failed_[spot]) {
-      failed_[spot] = 1;
-      ++failures_;
-      if (!failure) failure = SpotFailure{spot, address, d, spot_limit_[spot]};
-      if (policy_ == ReadAroundPolicy::Inject) {
-        errors.push_back({spot, static_cast<unsigned>(next_random() % kWordBits)});
-        ++injected_;
+// A spot with no count whose record is of the round its lane is now in
+// takes the record back as its count (its next disturbance adds to it, as
+// the model has it); records of later rounds (left by a clock gone back) are
+// looked at again as the row's rounds go on.
+void ReadAround::reseed(unsigned row) {
+  bool later = false;
+  for (unsigned c = 0; c < kSide; ++c) {
+    const std::uint32_t s = row * kSide + c;
+    const std::int64_t l = lane_round(s);
+    if (count(s) == 0 && round_[s] == l && disturbed_[s] != 0) {
+      spill_[s] = disturbed_[s];
+      ++spills_;
+      failed_lanes_[lane_of(s)] = failed_[s] ? 0xffff : 0;
+      budget_ = granted_ = 0;  // counts grew: the budget counted again
+    }
+    later |= round_[s] > l;
+  }
+  later_[row] = later;
+}
+
+// Every count closed as a record, then the records of spots still in the
+// same round at `clock` taken back as counts: the start after a new model,
+// a loaded state, or a clock gone back (a spot's count starts again in any
+// round that is not its last).
+void ReadAround::rebase(Nanoseconds clock) {
+  for (std::uint32_t s = 0; s < kMemoryWords; ++s) fold(s, lane_round(s));
+  for (unsigned row = 0; row < kSide; ++row) {
+    const Nanoseconds first = static_cast<Nanoseconds>(row * kSide) * spot_period_;
+    const std::int64_t l = floor_div(clock - first - static_cast<Nanoseconds>(kSide - 1) * spot_period_, raster_);
+    lane_round_[row] = l;
+    early_[row] = 0;
+    for (unsigned c = 0; c < kSide; ++c)
+      if (floor_div(clock - first - static_cast<Nanoseconds>(c) * spot_period_, raster_) != l) early_[row] |= std::uint32_t{1} << c;
+    reseed(row);
+  }
+  thr_.fill(std::numeric_limits<Nanoseconds>::min());
+  budget_ = granted_ = 0;
+  rebase_due_ = false;
+}
+
+std::optional<SpotFailure> ReadAround::access_slow(std::uint32_t address, Nanoseconds clock, std::vector<BitError>& errors) {
+  settle();
+  if (rebase_due_) rebase(clock);
+  now_ = clock;
+  const unsigned row = address / kSide, column = address % kSide;
+  Nanoseconds thr = std::numeric_limits<Nanoseconds>::max();
+  for (unsigned q = row == 0 ? 0 : row - 1; q <= row + 1 && q < kSide; ++q) thr = std::min(thr, bring_up_to_date(q, column, clock));
+  thr_[row] = thr;
+  if (budget_ == 0) return access_exact(address, errors);
+  --budget_;
+  add_neighbours(address);
+  return std::nullopt;
+}
+
+// The budget: the accesses certain to make no spot fail (a spot below its
+// limit takes its limit less its count before it can fail; one failed in its
+// round cannot fail again in it, and a new round gives it its whole limit
+// back), no lane carry (lanes at half their range moved to the spill, the
+// border cleared), and fewer than those to the next random bit error.
+void ReadAround::count_budget() {
+  for (unsigned c = 0; c < kStride; ++c) lanes_[c] = lanes_[(kSide + 1) * kStride + c] = 0;
+  for (unsigned q = 1; q <= kSide; ++q) {
+    lanes_[q * kStride] = 0;
+    for (unsigned c = kSide + 1; c < kStride; ++c) lanes_[q * kStride + c] = 0;
+  }
+  // Eight lanes at a time (SSE2's width; GCC's vector extensions, portable):
+  // the least of the limit (at most kLaneRoom) less the count, or the limit
+  // of a spot failed in its round; and the largest count, for the spill.
+  using Lanes8 = std::uint16_t __attribute__((vector_size(16)));
+  Lanes8 least{}, most{};
+  least = least + std::uint16_t{kLaneRoom};
+  for (unsigned i = 0; i < kLanes; i += 8) {
+    Lanes8 n, limit, failed;
+    std::memcpy(&n, &lanes_[i], sizeof n);
+    std::memcpy(&limit, &lane_limit_[i], sizeof limit);
+    std::memcpy(&failed, &failed_lanes_[i], sizeof failed);
+    const Lanes8 counted = n & ~failed;
+    const Lanes8 left = limit > counted ? limit - counted : Lanes8{};
+    least = left < least ? left : least;
+    most = n > most ? n : most;
+  }
+  std::uint32_t room = kLaneRoom, top = 0;
+  for (unsigned k = 0; k < 8; ++k) {
+    room = std::min<std::uint32_t>(room, least[k]);
+    top = std::max<std::uint32_t>(top, most[k]);
+  }
+  if (top > kLaneRoom || spills_ != 0) {  // rare: a count past half a lane, or one resumed from a record
+    for (std::uint32_t s = 0; s < kMemoryWords; ++s) {
+      std::uint16_t& lane = lanes_[lane_of(s)];
+      if (lane > kLaneRoom) {
+        spills_ += spill_[s] == 0;
+        spill_[s] += lane;
+        lane = 0;
+      }
+      if (spill_[s] != 0 && failed_lanes_[lane_of(s)] == 0) {
+        const std::int64_t left = static_cast<std::int64_t>(spot_limit_[s]) - count(s);
+        room = static_cast<std::uint32_t>(std::clamp<std::int64_t>(left, 0, room));
       }
     }
   }
+  std::uint64_t budget = room;
+  if (until_error_ != 0) budget = std::min(budget, until_error_ - 1);
+  budget_ = granted_ = budget;
+}
+
+// The access with every test, as the model has always made it; then the budget again.
+std::optional<SpotFailure> ReadAround::access_exact(std::uint32_t address, std::vector<BitError>& errors) {
+  ++accesses_;
+  std::optional<SpotFailure> failure;
+  const int row = static_cast<int>(address / kSide), col = static_cast<int>(address % kSide);
+  for (int dr = -1; dr <= 1; ++dr)
+    for (int dc = -1; dc <= 1; ++dc) {
+      const int r = row + dr, c = col + dc;
+      if ((dr == 0 && dc == 0) || r < 0 || c < 0 || r >= static_cast<int>(kSide) || c >= static_cast<int>(kSide)) continue;
+      const auto spot = static_cast<std::uint32_t>(r * static_cast<int>(kSide) + c);
+      ++lanes_[lane_of(spot)];
+      const std::uint32_t d = count(spot);
+      if (d > spot_limit_[spot] && failed_lanes_[lane_of(spot)] == 0) {
+        failed_lanes_[lane_of(spot)] = 0xffff;
+        ++failures_;
+        if (!failure) failure = SpotFailure{spot, address, d, spot_limit_[spot]};
+        if (policy_ == ReadAroundPolicy::Inject) {
+          errors.push_back({spot, static_cast<unsigned>(next_random() % kWordBits)});
+          ++injected_;
+        }
+      }
+    }
   if (until_error_ != 0 && --until_error_ == 0) random_error(address, errors);
-  room_ = room();
+  count_budget();
   return failure;
 }
 
@@ -131,12 +269,12 @@ void ReadAround::random_error(std::uint32_t address, std::vector<BitError>& erro
 
 bool ReadAround::operator==(const ReadAround& o) const {
   if (policy_ != o.policy_ || spot_period_ != o.spot_period_ || limit_ != o.limit_ || failures_ != o.failures_ ||
-      accesses_ != o.accesses_ || injected_ != o.injected_ || error_rate_ != o.error_rate_ || seed_ != o.seed_ ||
-      rng_ != o.rng_ || until_error_ != o.until_error_)
+      accesses() != o.accesses() || injected_ != o.injected_ || error_rate_ != o.error_rate_ || seed_ != o.seed_ ||
+      rng_ != o.rng_ || until_error() != o.until_error())
     return false;
   for (std::uint32_t s = 0; s < kMemoryWords; ++s)
-    if (spot_limit_[s] != o.spot_limit_[s] || round_[s] != o.round_[s] || disturbed_[s] != o.disturbed_[s] ||
-        worst(s) != o.worst(s) || failed_[s] != o.failed_[s])
+    if (spot_limit_[s] != o.spot_limit_[s] || round(s) != o.round(s) || disturbed(s) != o.disturbed(s) ||
+        worst(s) != o.worst(s) || failed(s) != o.failed(s))
       return false;
   return true;
 }

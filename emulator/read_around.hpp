@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,52 +58,38 @@ class ReadAround {
 
   // Accounts for one access to `address` at time `clock`. Returns a failure
   // if one of its neighbours went over its limit by it. Bit errors to apply
-  // (Inject) are appended to `errors`.
-  //
-  // The cheap path (inline, so the order loop takes it in place): the clock's
-  // place in the raster from the round already entered (no division), the
-  // eight neighbours from a table (an edge's missing ones go to a spot past
-  // the raster that nothing reads), and no limit test at all while `room_`
-  // accesses are known to be too few for any spot to reach its limit (each
-  // access adds at most one to a spot). When the room is used up, the exact
-  // path runs the access with every test and counts the room again.
+  // (Inject) are appended to `errors`. Clocks may go back (a new start).
   std::optional<SpotFailure> access(std::uint32_t address, Nanoseconds clock, std::vector<BitError>& errors) {
-    Nanoseconds into = clock - round_start_;
-    if (static_cast<std::uint64_t>(into) >= static_cast<std::uint64_t>(raster_)) [[unlikely]] into = enter_round(clock);
-    if (room_ == 0) [[unlikely]] return access_exact(address, into, errors);
-    --room_;
-    ++accesses_;
-    const Neighbourhood& n = neighbours_[address];
-    if (into >= n.last_visit) {
-      touch_all(n, round_now_);
-    } else if (into < n.first_visit) {
-      touch_all(n, round_now_ - 1);
-    } else {
-      for (const std::uint16_t s : n.spot) touch(s, into >= static_cast<Nanoseconds>(s) * spot_period_ ? round_now_ : round_now_ - 1);
-    }
-    if (until_error_ != 0 && --until_error_ == 0) [[unlikely]] random_error(address, errors);
-    return std::nullopt;
+    clock_at(clock);
+    if (access_quick(address, clock)) return std::nullopt;
+    return access_slow(address, clock, errors);
   }
 
-  // The cheap path alone, for the order loop: false, with nothing counted,
-  // when the access needs access() (a new round, the room used up, a random
-  // bit error due), which may fail a spot or make bit errors.
+  // The cheap path, for the order loop (whose clock never goes back within a
+  // run; clock_at() is told the clock before and after each run): false, with nothing
+  // counted, when the access needs access(). The counts are 16-bit lanes of
+  // a padded raster, so the eight neighbours are three unaligned 64-bit adds
+  // (the row above, the two beside, the row below). It holds while no spot of
+  // the three rows has been passed by the regenerator since the rows were
+  // last brought up to date (thr_, per row of the address: the rows' folds
+  // of a finished round are done then, a row at a time), and while the
+  // budget lasts: accesses too few for any spot to reach its limit (each
+  // access adds at most one to a spot) or a lane to overflow, and fewer than
+  // the accesses to the next random bit error.
   [[gnu::always_inline]] bool access_quick(std::uint32_t address, Nanoseconds clock) {
-    const Nanoseconds into = clock - round_start_;
-    if (static_cast<std::uint64_t>(into) >= static_cast<std::uint64_t>(raster_) || room_ == 0 || until_error_ == 1) [[unlikely]]
-      return false;
-    --room_;
-    ++accesses_;
-    until_error_ -= until_error_ != 0;
-    const Neighbourhood& n = neighbours_[address];
-    if (into >= n.last_visit) {
-      touch_all(n, round_now_);
-    } else if (into < n.first_visit) {
-      touch_all(n, round_now_ - 1);
-    } else {
-      for (const std::uint16_t s : n.spot) touch(s, into >= static_cast<Nanoseconds>(s) * spot_period_ ? round_now_ : round_now_ - 1);
-    }
+    if (clock >= thr_[address / kSide] || budget_ == 0) [[unlikely]] return false;
+    --budget_;
+    add_neighbours(address);
     return true;
+  }
+  // The clock is at least `clock` from now on: one gone back is a new start.
+  void clock_at(Nanoseconds clock) {
+    if (clock < now_) [[unlikely]] {
+      settle();
+      budget_ = granted_ = 0;
+      rebase_due_ = true;
+    }
+    now_ = clock;
   }
 
   struct SpotReport {
@@ -111,16 +99,17 @@ class ReadAround {
   };
   std::vector<SpotReport> worst_spots(std::size_t count) const;
   std::uint64_t failures() const { return failures_; }
-  std::uint64_t accesses() const { return accesses_; }
+  std::uint64_t accesses() const { return accesses_ + (granted_ - budget_); }
+  std::uint64_t until_error() const { return until_error_ == 0 ? 0 : until_error_ - (granted_ - budget_); }
   std::uint64_t injected() const { return injected_; }
   std::string report(std::size_t count) const;
   // A spot's own record: the most disturbances between two of its
   // regenerations, and its last disturbed round (-1: none), the disturbances
   // in it and whether it failed in it.
-  std::uint32_t worst(std::uint32_t spot) const { return std::max(worst_[spot], disturbed_[spot]); }
-  std::int64_t round(std::uint32_t spot) const { return round_[spot]; }
-  std::uint32_t disturbed(std::uint32_t spot) const { return disturbed_[spot]; }
-  bool failed(std::uint32_t spot) const { return failed_[spot] != 0; }
+  std::uint32_t worst(std::uint32_t spot) const { return std::max(worst_[spot], count(spot)); }
+  std::int64_t round(std::uint32_t spot) const { return count(spot) != 0 ? lane_round(spot) : round_[spot]; }
+  std::uint32_t disturbed(std::uint32_t spot) const { return count(spot) != 0 ? count(spot) : disturbed_[spot]; }
+  bool failed(std::uint32_t spot) const { return count(spot) != 0 ? failed_lanes_[lane_of(spot)] != 0 : failed_[spot] != 0; }
 
   // The same counts, records, limits and random state (what the cheap path
   // keeps besides them is derived).
@@ -128,49 +117,74 @@ class ReadAround {
 
  private:
   friend struct StateCodec;
-  static constexpr std::uint32_t kOffRaster = kMemoryWords;  // the spot an edge address's missing neighbours count on
-  struct Neighbourhood {
-    std::array<std::uint16_t, 8> spot;  // ascending
-    Nanoseconds first_visit, last_visit;  // the regenerator's time into a round at the first and the last of them
-  };
+  // The padded raster: row q of spots is lane row q + 1, column c lane c + 1;
+  // the border lanes take the edge addresses' missing neighbours and are
+  // cleared when the budget is counted.
+  static constexpr unsigned kStride = 40;
+  static constexpr unsigned kLanes = (kSide + 2) * kStride;
+  static constexpr std::uint32_t kLaneRoom = 0x7fff;  // a lane counted again below this cannot carry into the next
+  static constexpr unsigned lane_of(std::uint32_t address) { return address + address / kSide * (kStride - kSide) + kStride + 1; }
 
-  // A spot's disturbance in regeneration round `visit` (the round in which
-  // the regenerator last passed it): a new round starts its count again, the
-  // old round's count kept in its worst.
-  [[gnu::always_inline]] void touch(std::uint32_t s, std::int64_t visit) {
-    if (round_[s] != visit) [[unlikely]] {
-      worst_[s] = std::max(worst_[s], disturbed_[s]);
-      round_[s] = visit;
-      disturbed_[s] = 0;
-      failed_[s] = 0;
-    }
-    ++disturbed_[s];
+  [[gnu::always_inline]] void add_neighbours(std::uint32_t address) {
+    char* const base = reinterpret_cast<char*>(lanes_.data()) + 2 * lane_of(address);
+    add64(base - 2 * (kStride + 1), 0x0000000100010001ull);
+    add64(base - 2, 0x0000000100000001ull);
+    add64(base + 2 * (kStride - 1), 0x0000000100010001ull);
   }
-  [[gnu::always_inline]] void touch_all(const Neighbourhood& n, std::int64_t visit) {
-    for (const std::uint16_t s : n.spot) touch(s, visit);
+  [[gnu::always_inline]] static void add64(char* p, std::uint64_t v) {
+    std::uint64_t w;
+    std::memcpy(&w, p, sizeof w);
+    w += v;
+    std::memcpy(p, &w, sizeof w);
   }
-  Nanoseconds enter_round(Nanoseconds clock);  // the round of `clock` becomes the current one; the time into it
-  std::optional<SpotFailure> access_exact(std::uint32_t address, Nanoseconds into, std::vector<BitError>& errors);
+  std::uint32_t count(std::uint32_t s) const { return lanes_[lane_of(s)] + spill_[s]; }
+  std::int64_t lane_round(std::uint32_t s) const { return lane_round_[s / kSide] + ((early_[s / kSide] >> (s % kSide)) & 1); }
+  void settle() {  // the cheap accesses since the budget was given, counted
+    const std::uint64_t used = granted_ - budget_;
+    accesses_ += used;
+    if (until_error_ != 0) until_error_ -= used;
+    granted_ = budget_;
+  }
+  std::optional<SpotFailure> access_slow(std::uint32_t address, Nanoseconds clock, std::vector<BitError>& errors);
+  Nanoseconds bring_up_to_date(unsigned row, unsigned column, Nanoseconds clock);
+  void fold(std::uint32_t spot, std::int64_t round);
+  void fold_row(unsigned row, std::int64_t round, std::uint32_t keep);
+  void reseed(unsigned row);
+  void rebase(Nanoseconds clock);
+  std::optional<SpotFailure> access_exact(std::uint32_t address, std::vector<BitError>& errors);
+  void count_budget();
   void random_error(std::uint32_t address, std::vector<BitError>& errors);
-  std::uint64_t room() const;  // accesses that cannot make any spot fail
   std::uint64_t next_random();
-  std::uint64_t draw_gap();  // accesses until the next random bit error
+  std::uint64_t draw_gap();
 
   ReadAroundPolicy policy_ = ReadAroundPolicy::Off;
   Nanoseconds spot_period_ = 1;
   Nanoseconds raster_ = kMemoryWords;
   std::uint32_t limit_ = 1024;
-  // The round entered last: round_now_ starts at round_start_ on the clock.
-  std::int64_t round_now_ = 0;
-  Nanoseconds round_start_ = 0;
-  std::uint64_t room_ = 0;  // 0: look at the limits on the next access
-  std::array<Neighbourhood, kMemoryWords> neighbours_{};
-  // Each spot's record, and the one past the raster.
-  std::array<std::uint32_t, kMemoryWords + 1> spot_limit_{};
-  std::array<std::int64_t, kMemoryWords + 1> round_{};  // regeneration round of the last reset
-  std::array<std::uint32_t, kMemoryWords + 1> disturbed_{};
-  std::array<std::uint32_t, kMemoryWords + 1> worst_{};  // of the rounds before round_
-  std::array<std::uint8_t, kMemoryWords + 1> failed_{};  // failed in round_
+  // The cheap path's state.
+  std::array<Nanoseconds, kSide> thr_{};  // per row of the address: the cheap path holds before this clock
+  std::uint64_t budget_ = 0;              // cheap accesses left (0: the next access counts it again)
+  std::uint64_t granted_ = 0;             // the budget when given (settle() counts what was used)
+  alignas(64) std::array<std::uint16_t, kLanes> lanes_{};  // disturbances since the spot's round began
+  // Per row: the round of its spots' lanes, but for those the regenerator has
+  // passed in the row's next round and whose counts were folded early (the
+  // row's `early_` columns: round lane_round_ + 1).
+  std::array<std::int64_t, kSide> lane_round_{};
+  std::array<std::uint32_t, kSide> early_{};
+  std::array<bool, kSide> later_{};  // a record of a round after its spot's lane (a clock gone back): reseed() on
+  std::array<std::uint32_t, kMemoryWords> spill_{};      // a count's part moved out of its lane (near overflow, or resumed)
+  std::uint32_t spills_ = 0;                              // spots with a spill
+  alignas(16) std::array<std::uint16_t, kLanes> failed_lanes_{};  // 0xffff: failed in the lane's round
+  alignas(16) std::array<std::uint16_t, kLanes> lane_limit_{};    // the limit, at most kLaneRoom (the border's: kLaneRoom)
+  Nanoseconds now_ = std::numeric_limits<Nanoseconds>::min();  // the clock of the last access (or clock_at)
+  bool rebase_due_ = true;                                      // the records not yet taken into lanes (new or loaded)
+  // Each spot's record of its last round folded (what a spot with no count in
+  // its lane reports), and the worst of all its folded rounds.
+  std::array<std::uint32_t, kMemoryWords> spot_limit_{};
+  std::array<std::int64_t, kMemoryWords> round_{};
+  std::array<std::uint32_t, kMemoryWords> disturbed_{};
+  std::array<std::uint32_t, kMemoryWords> worst_{};
+  std::array<std::uint8_t, kMemoryWords> failed_{};
   std::uint64_t failures_ = 0;
   std::uint64_t accesses_ = 0;
   std::uint64_t injected_ = 0;

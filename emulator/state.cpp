@@ -70,7 +70,7 @@ struct StateCodec {
 
     const ReadAround& ra = m.read_around;
     out += fmt::format("read-around {} {} {} {} {} {} {} {}\n", read_around_policy_name(ra.policy_), fmt::format("{:a}", ra.error_rate_),
-                       octal(ra.rng_ >> 32, 11), octal(ra.rng_ & 0xffffffffu, 11), ra.until_error_, ra.accesses_, ra.failures_, ra.injected_);
+                       octal(ra.rng_ >> 32, 11), octal(ra.rng_ & 0xffffffffu, 11), ra.until_error(), ra.accesses(), ra.failures_, ra.injected_);
     for (std::uint32_t i = 0; i < kMemoryWords; ++i)
       if (ra.worst(i) != 0 || ra.round(i) != -1)
         out += fmt::format("spot {} {} {} {} {}\n", octal(i, 4), ra.disturbed(i), ra.round(i), ra.worst(i), ra.failed(i) ? 1 : 0);
@@ -189,7 +189,6 @@ struct StateCodec {
         ra.round_[s] = num(l, 3, -1, kMax, "round");
         ra.worst_[s] = static_cast<std::uint32_t>(num(l, 4, 0, 0xffffffff, "count"));
         ra.failed_[s] = num(l, 5, 0, 1, "flag") == 1 ? 1 : 0;
-        ra.room_ = 0;  // the limits looked at again on the next access
       } else if (key == "ledger") {
         need(6, "ledger SLOT EXECUTIONS EXTRA COST CLASS");
         ledger.push_back({static_cast<std::uint32_t>(num(l, 1, 0, kSlots, "slot")),
