@@ -3,8 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace maniac {
 
@@ -87,11 +91,40 @@ void ReadAround::fold(std::uint32_t s, std::int64_t round) {
   failed_lanes_[lane_of(s)] = 0;
 }
 
-// The row's spots closed in `round`, but for the `keep` columns.
+// The row's spots closed in `round`, but for the `keep` columns: only those
+// with a count, found 32 lanes at a time.
 void ReadAround::fold_row(unsigned row, std::int64_t round, std::uint32_t keep) {
   const std::uint16_t* lane = &lanes_[lane_of(row * kSide)];
-  for (unsigned c = 0; c < kSide; ++c)
-    if ((lane[c] | spill_[row * kSide + c]) != 0 && !((keep >> c) & 1)) fold(row * kSide + c, round);
+  std::uint32_t counted = 0;
+#if defined(__SSE2__)
+  const __m128i zero = _mm_setzero_si128();
+  const auto load = [&](unsigned k) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(lane + 8 * k)); };
+  // A count packed to a byte stays non-zero (signed saturation), so one byte compare a lane.
+  const __m128i low = _mm_packs_epi16(load(0), load(1)), high = _mm_packs_epi16(load(2), load(3));
+  counted = ~(static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(low, zero))) |
+              static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(high, zero))) << 16);
+#else
+  for (unsigned c = 0; c < kSide; ++c) counted |= static_cast<std::uint32_t>(lane[c] != 0) << c;
+#endif
+  if (spills_ != 0) [[unlikely]] {
+    for (unsigned c = 0; c < kSide; ++c) counted |= static_cast<std::uint32_t>(spill_[row * kSide + c] != 0) << c;
+    for (std::uint32_t m = counted & ~keep; m != 0; m &= m - 1) fold(row * kSide + static_cast<unsigned>(std::countr_zero(m)), round);
+    return;
+  }
+  // fold() without spills.
+  std::uint16_t* const lanes = &lanes_[lane_of(row * kSide)];
+  std::uint16_t* const failed = &failed_lanes_[lane_of(row * kSide)];
+  const std::uint32_t first = row * kSide;
+  for (std::uint32_t m = counted & ~keep; m != 0; m &= m - 1) {
+    const auto c = static_cast<unsigned>(std::countr_zero(m));
+    const std::uint32_t n = lanes[c];
+    worst_[first + c] = std::max(worst_[first + c], n);
+    disturbed_[first + c] = n;
+    round_[first + c] = round;
+    failed_[first + c] = failed[c] != 0;
+    lanes[c] = 0;
+    failed[c] = 0;
+  }
 }
 
 // Row `row` as it must be for an access at `clock` in `column` or a column
@@ -102,27 +135,29 @@ void ReadAround::fold_row(unsigned row, std::int64_t round, std::uint32_t keep) 
 // needs nothing more: its next round's start, or `clock` while one is in
 // progress over it.
 Nanoseconds ReadAround::bring_up_to_date(unsigned row, unsigned column, Nanoseconds clock) {
-  const Nanoseconds first = static_cast<Nanoseconds>(row * kSide) * spot_period_;  // the row's first spot into a round
   const Nanoseconds span = static_cast<Nanoseconds>(kSide - 1) * spot_period_;
-  std::int64_t l = lane_round_[row];
-  Nanoseconds start = (l + 1) * raster_ + first;  // round l + 1's pass over the row
+  Nanoseconds start = start_[row];  // round lane_round_ + 1's pass over the row
   if (clock >= start + span) {
+    std::int64_t l = lane_round_[row];
     fold_row(row, l, early_[row]);
     early_[row] = 0;
     ++l;
     start += raster_;
     if (clock >= start + span) {  // more rounds went by
       fold_row(row, l, 0);
+      const Nanoseconds first = static_cast<Nanoseconds>(row * kSide) * spot_period_;
       l = floor_div(clock - first - span, raster_);
       start = (l + 1) * raster_ + first;
     }
     lane_round_[row] = l;
+    start_[row] = start;
     if (later_[row]) [[unlikely]] reseed(row);
   }
   if (clock < start) return start;
+  const Nanoseconds into = clock - start;
   for (unsigned c = column == 0 ? 0 : column - 1; c <= column + 1 && c < kSide; ++c)
-    if (clock >= start + static_cast<Nanoseconds>(c) * spot_period_ && !((early_[row] >> c) & 1)) {
-      fold(row * kSide + c, l);
+    if (into >= static_cast<Nanoseconds>(c) * spot_period_ && !((early_[row] >> c) & 1)) {
+      fold(row * kSide + c, lane_round_[row]);
       early_[row] |= std::uint32_t{1} << c;
     }
   if (later_[row]) [[unlikely]] reseed(row);
@@ -159,6 +194,7 @@ void ReadAround::rebase(Nanoseconds clock) {
     const Nanoseconds first = static_cast<Nanoseconds>(row * kSide) * spot_period_;
     const std::int64_t l = floor_div(clock - first - static_cast<Nanoseconds>(kSide - 1) * spot_period_, raster_);
     lane_round_[row] = l;
+    start_[row] = (l + 1) * raster_ + first;
     early_[row] = 0;
     for (unsigned c = 0; c < kSide; ++c)
       if (floor_div(clock - first - static_cast<Nanoseconds>(c) * spot_period_, raster_) != l) early_[row] |= std::uint32_t{1} << c;
@@ -175,7 +211,8 @@ std::optional<SpotFailure> ReadAround::access_slow(std::uint32_t address, Nanose
   now_ = clock;
   const unsigned row = address / kSide, column = address % kSide;
   Nanoseconds thr = std::numeric_limits<Nanoseconds>::max();
-  for (unsigned q = row == 0 ? 0 : row - 1; q <= row + 1 && q < kSide; ++q) thr = std::min(thr, bring_up_to_date(q, column, clock));
+  for (unsigned q = row == 0 ? 0 : row - 1; q <= row + 1 && q < kSide; ++q)
+    thr = std::min(thr, clock < start_[q] ? start_[q] : bring_up_to_date(q, column, clock));
   thr_[row] = thr;
   if (budget_ == 0) return access_exact(address, errors);
   --budget_;

@@ -171,6 +171,7 @@ class ReadAround {
   // row's `early_` columns: round lane_round_ + 1).
   std::array<std::int64_t, kSide> lane_round_{};
   std::array<std::uint32_t, kSide> early_{};
+  std::array<Nanoseconds, kSide> start_{};  // the clock of the regenerator's first spot of the row in round lane_round_ + 1
   std::array<bool, kSide> later_{};  // a record of a round after its spot's lane (a clock gone back): reseed() on
   std::array<std::uint32_t, kMemoryWords> spill_{};      // a count's part moved out of its lane (near overflow, or resumed)
   std::uint32_t spills_ = 0;                              // spots with a spill
