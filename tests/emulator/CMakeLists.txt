@@ -11,6 +11,7 @@ maniac_test(emulator_tests
   read_around_equivalence_test.cpp
   stop_cells_test.cpp
   read_around_loops_test.cpp
+  read_around_lanes_test.cpp
   loops_test.cpp
   semantics_test.cpp
   sensitivity_test.cpp

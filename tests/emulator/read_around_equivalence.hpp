@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -42,8 +41,6 @@ inline std::string replay_both(const std::vector<Access>& accesses, const Profil
     const Access& a = accesses[i];
     const auto f = fast.access(a.address, a.clock, fe);
     const auto r = ref.access(a.address, a.clock, re);
-    if (std::getenv("RA_SPOT")) { const std::uint32_t sp = std::strtoul(std::getenv("RA_SPOT"), nullptr, 8);
-      if (i > 800 && i < 890) fmt::print("{} {:04o} t={}: fast {} {} {} ref {} {} {}\n", i, a.address, a.clock, fast.disturbed(sp), fast.round(sp), fast.worst(sp), ref.disturbed(sp), ref.round(sp), ref.worst(sp)); }
     const auto where = [&] { return fmt::format("access {} ({:04o} at {} ns): ", i, a.address, a.clock); };
     if (f.has_value() != r.has_value()) return where() + fmt::format("failure {} against {}", f.has_value(), r.has_value());
     if (f && (f->spot != r->spot || f->culprit != r->culprit || f->disturbances != r->disturbances || f->limit != r->limit))

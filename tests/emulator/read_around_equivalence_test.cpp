@@ -5,7 +5,6 @@
 // transfers), clocks that stay in a round, cross one, skip many, or go back.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <random>
 
 #include "tests/emulator/machine_fixture.hpp"
@@ -75,17 +74,7 @@ TEST(ReadAroundEquivalence, RandomSequencesUnderEveryPolicyEqualTheReference) {
   int with_failures = 0, with_errors = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const Trial t = random_trial(g);
-    if (std::getenv("RA_DUMP")) {
-      const std::uint32_t spot = std::strtoul(std::getenv("RA_DUMP"), nullptr, 8);
-      const Nanoseconds R = t.profile.regeneration_spot * 1024;
-      for (std::size_t i = 0; i < t.accesses.size() && i < 2000; ++i) {
-        const auto& a = t.accesses[i];
-        const int dr = int(a.address / 32) - int(spot / 32), dc = int(a.address % 32) - int(spot % 32);
-        if (std::abs(dr) <= 1 && std::abs(dc) <= 1 && a.address != spot)
-          fmt::print("{} {:04o} t={} v={}\n", i, a.address, a.clock, (a.clock - Nanoseconds(spot) * t.profile.regeneration_spot) / R);
-      }
-    }
-    const std::string d = replay_both(t.accesses, t.profile, t.policy, t.rate, t.seed, std::getenv("RA_EVERY") ? 1 : 257);
+    const std::string d = replay_both(t.accesses, t.profile, t.policy, t.rate, t.seed, 257);
     ASSERT_EQ(d, "") << "trial " << trial << ", policy " << read_around_policy_name(t.policy) << ", period "
                      << t.profile.regeneration_spot << ", limit " << t.profile.read_around_limit;
     ReferenceReadAround ref(t.profile, t.policy, t.rate, t.seed);
