@@ -329,7 +329,7 @@ std::vector<ReadAround::SpotReport> ReadAround::worst_spots(std::size_t count) c
 
 std::string ReadAround::report(std::size_t count) const {
   std::string out = fmt::format("read-around ({}): {} accesses, {} spot failures, {} bit errors injected\n",
-                                read_around_policy_name(policy_), accesses_, failures_, injected_);
+                                read_around_policy_name(policy_), accesses(), failures_, injected_);
   for (const auto& s : worst_spots(count))
     out += fmt::format("  spot {:04o} (row {:2}, column {:2}): worst {:6} disturbances between regenerations, limit {}\n",
                        s.address, s.address / kSide, s.address % kSide, s.worst, s.limit);

@@ -86,6 +86,16 @@ TEST(ReadAroundLanes, TheBudgetUsedUpWithASpotOneBelowItsLimit) {
   }
 }
 
+// The cheap accesses are counted when the budget is given out again; the
+// report, like every count, says the accesses made up to now.
+TEST(ReadAroundLanes, TheReportCountsEveryAccessMadeSoFar) {
+  ReadAround fast(with(20'000, 1024), ReadAroundPolicy::Count);
+  std::vector<BitError> errors;
+  for (int k = 0; k < 37; ++k) fast.access(0525, 100 * k, errors);
+  EXPECT_EQ(fast.accesses(), 37u);
+  EXPECT_NE(fast.report(0).find(": 37 accesses,"), std::string::npos) << fast.report(0);
+}
+
 // Weak spots at limit 15 beside spots at 1,024: the weak one fails first, by
 // the 16th disturbance, as often as the rounds let it.
 TEST(ReadAroundLanes, WeakSpotsWithLimit15) {
