@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "emulator/files/atomic_file.hpp"
+#include "emulator/files/outputs.hpp"
 
 #include "sim/accuracy/overrides.hpp"
 #include "sim/accuracy/report.hpp"
@@ -98,7 +99,10 @@ TEST(Report, DrawsOnlyWhatAConvergedReferenceMeasures) {
   write_file_atomically(merged, json_line(point("double", "double dt=1/16", 1.0 / 16, 0.02, 0.3)) +
                                     json_line(point("double", "double dt=1/32", 1.0 / 32, 0.04, 0.3)) +
                                     json_line(point("Euclidean ranking (own reference)", "Euclidean dt=1/16", 1.0 / 16, 0.03, 2.5)));
-  write_report(merged, dir + "/out", "test");
+  Outputs outputs({merged});
+  check_report_outputs(dir + "/out", outputs);
+  write_report(read_file(merged), merged, dir + "/out", "test", outputs);
+  outputs.commit();
   const std::string md = read_file(dir + "/out/report.md");
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/wp-rule-positions12.png"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/wp-rule-ratio12.png"));  // the Euclidean point's reference converged

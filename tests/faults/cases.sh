@@ -23,10 +23,12 @@ case_stdout_full_disasm() {  # D12: exited 0 having written nothing
   [ $? = 1 ] || fail "exit $?, expected 1"
   stderr_is "maniac: cannot write the standard output: No space left on device"
 }
-case_stdout_full_run() {  # D12: a run's report to a full stdout
+case_stdout_full_run() {  # D12: a run's printout to a full stdout (its report goes to stderr)
   "$maniac" run "$cli/sum.img" > /dev/full 2> err.txt
   [ $? = 1 ] || fail "exit $?, expected 1"
-  stderr_is "maniac: cannot write the standard output: No space left on device"
+  [ "$(tail -n 1 err.txt)" = "maniac: cannot write the standard output: No space left on device" ] ||
+    fail "stderr does not end with the full stdout's message"
+  stderr_has "machine time:"
 }
 case_stdout_full_help() {  # D12: even --help
   "$maniac" --help > /dev/full 2> err.txt
