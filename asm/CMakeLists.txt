@@ -15,7 +15,9 @@ add_library(maniac_asm STATIC
   assembler.cpp
   listing.cpp
   disassembler.cpp
+  annotate.cpp
   cli.cpp
+  annotate_cli.cpp
 )
 target_include_directories(maniac_asm PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(maniac_asm PUBLIC maniac_emulator CLI11::CLI11)

@@ -102,7 +102,10 @@ void run_disassembler(const std::string& image_path, const std::string& out) {
 
 }  // namespace
 
+void register_annotate_command(CLI::App& app);  // asm/annotate_cli.cpp
+
 void register_assembler_commands(CLI::App& app) {
+  register_annotate_command(app);
   auto options = std::make_shared<AsmOptions>();
   CLI::App* as = app.add_subcommand("asm", "Assemble a MANIAC I program into a memory image (see docs/assembly.md)");
   as->add_option("FILE", options->source, "assembly source")->required();

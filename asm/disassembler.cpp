@@ -72,6 +72,8 @@ class Writer {
     return "";
   }
 
+  static bool written_as_orders(Word w) { return w != 0 && clean(order_at(w, false)) && clean(order_at(w, true)); }
+
   std::string comment(Word w) const {
     const Order l = order_at(w, false), r = order_at(w, true);
     auto show = [&](Order o) {
@@ -89,9 +91,19 @@ class Writer {
     for (const Symbol& s : image_.symbols)
       if (!plain_name(s.name) || s.value >= kMemoryWords)
         out += fmt::format("; symbol {} = {:o} cannot be written as a label\n", s.name, s.value);
-    std::multimap<std::uint32_t, std::string> labels;
-    for (const Symbol& s : image_.symbols)
-      if (plain_name(s.name) && s.value <= kMemoryWords) labels.emplace(s.value, s.name);
+    // Labels on right orders go between a word's two orders; a word that is
+    // not written as orders has no right order a label can name.
+    std::multimap<std::uint32_t, std::string> labels, right_labels;
+    for (const Symbol& s : image_.symbols) {
+      if (!plain_name(s.name) || s.value > kMemoryWords) continue;
+      if (!s.right) {
+        labels.emplace(s.value, s.name);
+      } else if (s.value < kMemoryWords && image_.present.test(s.value) && written_as_orders(image_.words[s.value])) {
+        right_labels.emplace(s.value, s.name);
+      } else {
+        out += fmt::format("; symbol {} = {:o} R cannot be written as a label (no right order there)\n", s.name, s.value);
+      }
+    }
 
     std::uint32_t at = 0;  // where the assembler will put the next word
     for (std::uint32_t a = 0; a <= kMemoryWords; ++a) {
@@ -108,8 +120,10 @@ class Writer {
       }
       const Word w = image_.words[a];
       const Order l = order_at(w, false), r = order_at(w, true);
-      if (w != 0 && clean(l) && clean(r)) {
+      if (written_as_orders(w)) {
         out += fmt::format("        {:<22}; {:04o} L\n", order_text(l), a);
+        const auto [rfirst, rlast] = right_labels.equal_range(a);
+        for (auto it = rfirst; it != rlast; ++it) out += it->second + ":\n";
         out += fmt::format("        {:<22}; {:04o} R\n", order_text(r), a);
       } else {
         out += fmt::format("        .word  0o{:<16}; {:04o}  {}\n", octal_word(w), a, comment(w));

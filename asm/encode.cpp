@@ -266,7 +266,7 @@ class Encoder {
     for (const SymbolInfo& s : program_.symbols) {
       if (s.kind != SymbolInfo::Kind::Label || !s.placed || s.section != Section::Memory || s.name[0] == '@') continue;
       if (s.value.number < 0 || s.value.number > kMemoryWords) continue;
-      image.symbols.push_back({s.name, static_cast<std::uint32_t>(s.value.number)});
+      image.symbols.push_back({s.name, static_cast<std::uint32_t>(s.value.number), s.value.half == Half::Right});
     }
     // Sorted by value, then name: the order the disassembler writes them back in.
     std::sort(image.symbols.begin(), image.symbols.end(), [](const Symbol& a, const Symbol& b) {

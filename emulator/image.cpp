@@ -20,7 +20,7 @@ bool valid_symbol(std::string_view s) {
 }  // namespace
 
 Image parse_image(const std::string& file_name, std::string contents) {
-  const TextFile file(file_name, std::move(contents), "maniac-image", 1);
+  const TextFile file(file_name, std::move(contents), "maniac-image", 1, 2);
   Image image;
   bool seen_start = false;
   for (const TextLine& line : file.lines()) {
@@ -37,12 +37,15 @@ Image parse_image(const std::string& file_name, std::string contents) {
         image.start_right = half == "R";
       }
     } else if (first.text == "sym") {
-      file.expect_fields(line, 3, "sym NAME VALUE");
+      if (file.version() == 1 || line.fields.size() != 4) file.expect_fields(line, 3, file.version() == 1 ? "sym NAME VALUE" : "sym NAME VALUE [R]");
       if (!valid_symbol(line.fields[1].text))
         file.fail(line, line.fields[1], fmt::format("bad symbol name \"{}\"", line.fields[1].text),
                   "a letter, '_' or '.', then letters, digits, '_' or '.'");
+      const bool right = line.fields.size() == 4;
+      if (right && line.fields[3].text != "R")
+        file.fail(line, line.fields[3], fmt::format("half \"{}\"", line.fields[3].text), "R (a left half is written without one)");
       image.symbols.push_back({std::string(line.fields[1].text),
-                               static_cast<std::uint32_t>(file.octal(line, line.fields[2], 1u << 20, "symbol value"))});
+                               static_cast<std::uint32_t>(file.octal(line, line.fields[2], 1u << 20, "symbol value")), right});
     } else {
       file.expect_fields(line, 2, "ADDRESS WORD, both octal");
       const auto address = static_cast<std::uint32_t>(file.octal(line, first, kMemoryWords, "address"));
@@ -57,10 +60,10 @@ Image parse_image(const std::string& file_name, std::string contents) {
 Image load_image(const std::string& path) { return parse_image(path, read_file(path, kImageFile)); }
 
 std::string format_image(const Image& image) {
-  std::string out = "maniac-image 1\n";
+  std::string out = "maniac-image 2\n";
   if (image.start_word != 0 || image.start_right)
     out += fmt::format("start {} {}\n", octal(image.start_word, 4), image.start_right ? 'R' : 'L');
-  for (const auto& s : image.symbols) out += fmt::format("sym {} {}\n", s.name, octal(s.value, 4));
+  for (const auto& s : image.symbols) out += fmt::format("sym {} {}{}\n", s.name, octal(s.value, 4), s.right ? " R" : "");
   for (std::uint32_t a = 0; a < kMemoryWords; ++a)
     if (image.present.test(a)) out += fmt::format("{} {}\n", octal(a, 4), octal_word(image.words[a]));
   return out;

@@ -1,12 +1,13 @@
 // The memory image: what the assembler writes and the machine loads.
 //
-//   maniac-image 1
+//   maniac-image 2
 //   start 0000 L          ; optional: where control begins (default 0000 L)
 //   sym loop 0012         ; optional: a symbol and its value, for the monitor
+//   sym ptens 0014 R      ; a label on a right order keeps its half (version 2)
 //   0000 01000100500145   ; address (octal, < 2000) and word (14 octal digits)
 //
-// Words not listed are zero. Each address appears at most once. The full
-// format is in docs/machine.md.
+// Words not listed are zero. Each address appears at most once. Version 1
+// (no halves) is still read. The full format is in docs/machine.md.
 #pragma once
 
 #include <array>
@@ -23,6 +24,7 @@ namespace maniac {
 struct Symbol {
   std::string name;
   std::uint32_t value;
+  bool right = false;  // a label on a right order: the monitor stops there, not at the left order
   bool operator==(const Symbol&) const = default;
 };
 

@@ -154,6 +154,7 @@ void Machine::reset() {
   control = 0;
   overflow = false;
   overflows = 0;
+  overflows_at.fill(0);
   clock = 0;
   orders = 0;
   usage = {};
@@ -286,6 +287,17 @@ bool Machine::operator==(const Machine& o) const {
   const Breakdown x = breakdown(), y = o.breakdown();
   return x.class_time == y.class_time && x.class_orders == y.class_orders && x.fetch_time == y.fetch_time &&
          x.slot_time == y.slot_time && x.slot_orders == y.slot_orders;
+}
+
+Order Machine::order_to_run(std::uint32_t slot) const {
+  if (slot % 2 == 1 && slot < kSlots && cells_[slot].slot.op == kBuffered) return {buffered_code_[slot], cells_[slot].slot.address};
+  return order_at(memory[slot / 2 % kMemoryWords], slot % 2 == 1);
+}
+
+Word Machine::word_to_run(std::uint32_t slot) const {
+  if (slot >= kSlots) return 0;
+  const Word w = memory[slot / 2];
+  return slot % 2 == 1 ? make_word(order_at(w, false), order_to_run(slot)) : w;
 }
 
 }  // namespace maniac

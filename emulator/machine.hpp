@@ -168,6 +168,10 @@ class Machine {
   std::uint32_t control = 0;  // slot of the next order
   bool overflow = false;      // set by any order that left the word; cleared by the user
   std::uint64_t overflows = 0;
+  // The overflows by the slot of the order whose result left the word, so a
+  // program that relies on the adder's wrap can tell its wraps from a real
+  // overflow. Counted since the load or reset (not kept in a saved state).
+  std::array<std::uint64_t, kSlots + 1> overflows_at{};
   bool stop_on_overflow = false;
   Nanoseconds clock = 0;
   std::uint64_t orders = 0;   // orders executed
@@ -190,6 +194,12 @@ class Machine {
   void set_profile(Profile p);  // re-times every slot
   Breakdown breakdown() const;
   void write(std::uint32_t address, Word w);  // as a store does: code re-read
+  // The order that runs when control reaches `slot`: the one in memory, but for
+  // a right order whose left order has just rewritten their word, the old right
+  // order, fetched with its pair before the store (the order buffer). What a
+  // trace or the history shows, so it shows what runs.
+  Order order_to_run(std::uint32_t slot) const;
+  Word word_to_run(std::uint32_t slot) const;  // slot's word with that order in its half (past memory: 0)
 
   bool operator==(const Machine& other) const;  // architectural state, clock and ledger
 

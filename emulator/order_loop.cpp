@@ -340,7 +340,7 @@ Stop Machine::execute(const RunLimits& limits) {
 #define FETCH() do { if (cell->slot.number < kSlots && cell->handle != stop_handle_) READ_AROUND(std::uint32_t{cell->slot.number} / 2); } while (0)
   // An order done after a read-around stop: the run stops (the instrumented loop's settle).
 #define LATE() do { if (late.reason != StopReason::None) [[unlikely]] goto stopped; } while (0)
-#define NOTE_OVERFLOW() (overflow = true, ++overflows, stop_on_overflow)
+#define NOTE_OVERFLOW() (overflow = true, ++overflows, ++overflows_at[PC()], stop_on_overflow)
   // Charge the order's time before it runs: drum and device waits start after it.
 #define CHARGE() do { t += cell->slot.cost; ++cell->executions; } while (0)
 #define CHARGE_EXTRA(extra) do { const Nanoseconds e_ = (extra); t += e_; extra_time_[PC()] += e_; } while (0)
@@ -813,7 +813,7 @@ begin:
       goto stopped;
     }
     resume_past_breakpoint_ = false;
-    if (history != nullptr) history->record(pc, memory[pc / 2 % kMemoryWords], A, R, t);  // (past the last word: 0's, unread)
+    if (history != nullptr) history->record(pc, word_to_run(pc), A, R, t);  // (the order buffer's right order; past the last word: 0)
     // The members made current for the hook and read-around; what a hook may
     // change in the registers is not taken back (the loop's own copies run on).
     if (pc / 2 - hook_first <= hook_span && instruments.before_order) {

@@ -15,6 +15,23 @@ std::string describe_stop(const Machine& m, const Stop& stop) {
   return fmt::format("stopped: {}{}{}\n", stop_name(stop.reason), where, stop.detail.empty() ? "" : ": " + stop.detail);
 }
 
+std::string describe_overflows(const Machine& m, std::size_t most) {
+  std::vector<std::uint32_t> slots;
+  for (std::uint32_t s = 0; s < kSlots; ++s)
+    if (m.overflows_at[s] != 0) slots.push_back(s);
+  std::stable_sort(slots.begin(), slots.end(), [&](std::uint32_t a, std::uint32_t b) { return m.overflows_at[a] > m.overflows_at[b]; });
+  std::uint64_t counted = 0;
+  for (std::uint32_t s : slots) counted += m.overflows_at[s];
+  if (slots.empty()) return {};
+  std::string out = fmt::format("overflows by order ({} order{}):\n", slots.size(), slots.size() == 1 ? "" : "s");
+  for (std::size_t i = 0; i < slots.size() && i < most; ++i)
+    out += fmt::format("  {}  {:<11} {:>12}\n", format_slot(slots[i]), disassemble_order(order_at(m.memory[slots[i] / 2], slots[i] % 2 == 1)),
+                       m.overflows_at[slots[i]]);
+  if (slots.size() > most) out += fmt::format("  ({} more order{})\n", slots.size() - most, slots.size() - most == 1 ? "" : "s");
+  if (counted < m.overflows) out += fmt::format("  ({} before this machine was loaded from a saved state)\n", m.overflows - counted);
+  return out;
+}
+
 std::vector<Section> sections_of(const std::vector<Symbol>& symbols) {
   std::vector<Section> out;
   for (const auto& s : symbols)
@@ -47,7 +64,10 @@ std::string describe_breakdown(const Machine& m, const std::vector<Section>& sec
   const Breakdown b = m.breakdown();
   const double total = std::max<double>(1, static_cast<double>(b.total()));
   std::string out = fmt::format("orders executed: {}\nmachine time: {}\n", m.orders, format_time(m.clock));
-  if (m.overflows) out += fmt::format("overflows: {} (the overflow flag is set)\n", m.overflows);
+  if (m.overflows) {
+    out += fmt::format("overflows: {} (the overflow flag is set)\n", m.overflows);
+    out += describe_overflows(m, 8);
+  }
   out += fmt::format("time by order class:\n  {:<14} {:>12} {:>16} {:>7}\n", "class", "orders", "seconds", "share");
   out += fmt::format("  {:<14} {:>12} {:>16.6f} {:>6.1f}%\n", "order fetch", b.fetches, b.fetch_time / 1e9,
                      100.0 * static_cast<double>(b.fetch_time) / total);

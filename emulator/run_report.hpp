@@ -13,6 +13,8 @@
 namespace maniac {
 
 std::string describe_stop(const Machine& m, const Stop& stop);
+// The orders that overflowed, most overflows first (at most `most`), with their counts.
+std::string describe_overflows(const Machine& m, std::size_t most);
 
 struct Section {
   std::string name;

@@ -6,9 +6,9 @@
 
 namespace maniac {
 
-TextFile::TextFile(std::string file_name, std::string contents, std::string_view format, int version)
+TextFile::TextFile(std::string file_name, std::string contents, std::string_view format, int oldest, int newest)
     : name_(std::move(file_name)), contents_(std::move(contents)) {
-  const std::string header = fmt::format("{} {}", format, version);
+  const std::string header = fmt::format("{} {}", format, newest);
   std::string_view rest = contents_;
   int number = 0;
   bool seen_header = false;
@@ -41,8 +41,13 @@ TextFile::TextFile(std::string file_name, std::string contents, std::string_view
     if (!seen_header) {
       std::string got;
       for (const auto& f : parsed.fields) got += (got.empty() ? "" : " ") + std::string(f.text);
-      if (got != header)
-        throw InputError({name_, number, 1}, fmt::format("header is \"{}\"", got), fmt::format("\"{}\"", header));
+      for (int v = newest; v >= oldest && version_ == 0; --v)
+        if (got == fmt::format("{} {}", format, v)) version_ = v;
+      if (version_ == 0) {
+        std::string expected = fmt::format("\"{}\"", header);
+        for (int v = newest - 1; v >= oldest; --v) expected += fmt::format(" or \"{} {}\"", format, v);
+        throw InputError({name_, number, 1}, fmt::format("header is \"{}\"", got), expected);
+      }
       seen_header = true;
       continue;
     }

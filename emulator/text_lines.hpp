@@ -28,7 +28,11 @@ class TextFile {
  public:
   // Checks the header "<format> <version>" and splits the rest. Lines longer
   // than kMaxLine, NUL bytes and other control characters are errors.
-  TextFile(std::string file_name, std::string contents, std::string_view format, int version);
+  TextFile(std::string file_name, std::string contents, std::string_view format, int version)
+      : TextFile(std::move(file_name), std::move(contents), format, version, version) {}
+  // A format read in versions oldest..newest: version() says which this file is.
+  TextFile(std::string file_name, std::string contents, std::string_view format, int oldest, int newest);
+  int version() const { return version_; }
 
   const std::vector<TextLine>& lines() const { return lines_; }
   const std::string& name() const { return name_; }
@@ -51,6 +55,7 @@ class TextFile {
   std::string name_;
   std::string contents_;
   std::vector<TextLine> lines_;
+  int version_ = 0;
 };
 
 std::string octal_word(Word w);  // exactly 14 octal digits

@@ -15,7 +15,7 @@ std::string disassemble_order(Order o) {
 }
 
 std::string trace_line(const Machine& m, std::uint32_t slot) {
-  const std::string order = slot < kSlots ? disassemble_order(order_at(m.memory[slot / 2], slot % 2 == 1)) : "(past memory)";
+  const std::string order = slot < kSlots ? disassemble_order(m.order_to_run(slot)) : "(past memory)";
   return fmt::format("{}  {:<11} | A {} R {} | {:.3f}\n", format_slot(slot), order, octal_word(m.a), octal_word(m.r),
                      static_cast<double>(m.clock) / 1000.0);
 }

@@ -4,6 +4,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <unistd.h>
 #include <memory>
 #include <optional>
 
@@ -13,6 +14,7 @@
 #include "emulator/outputs.hpp"
 #include "emulator/run_report.hpp"
 #include "emulator/console/monitor_parse.hpp"
+#include "emulator/console/run_watch.hpp"
 #include "emulator/state.hpp"
 #include "emulator/trace.hpp"
 
@@ -33,6 +35,7 @@ std::optional<Nanoseconds> parse_machine_time(const std::string& text) {
 struct RunOptions {
   std::string image, tape, drum, profile = "maniac", trace, save_state, load_state, printer_out, drum_out;
   std::string checkpoint, resume;
+  std::string per_pass;  // a label (or location) whose passes are tabled
   std::string read_around, max_time = "100h";  // read_around empty: as loaded (off for an image)
   std::uint64_t max_orders = 10'000'000'000ull;
   std::uint64_t checkpoint_every = 0;
@@ -41,8 +44,11 @@ struct RunOptions {
   bool stop_on_overflow = false, show_profile = false, quiet = false;
 };
 
+constexpr double kHeartbeatSeconds = 3;  // host seconds between the terminal's progress lines
+
 Machine* running = nullptr;
 extern "C" void on_interrupt(int) {
+  RunWatch::user_interrupt();
   if (running != nullptr) running->interrupt = true;
 }
 
@@ -69,31 +75,6 @@ class InterruptScope {
   void (*int_)(int);
   void (*term_)(int);
 };
-
-// Runs to the whole run's limits (end_orders, end_time: the machine's own
-// counters; 0 for none). With `every`, the machine is saved to `checkpoint`
-// each time its order count reaches a multiple of it, and when interrupted.
-// It then runs in stretches, which changes nothing in its state: a stretch
-// ends as an order limit does, and the next goes on exactly where it stopped.
-Stop run_to_limits(Machine& m, std::uint64_t end_orders, Nanoseconds end_time, std::uint64_t every,
-                   const std::string& checkpoint) {
-  for (;;) {
-    if (end_orders && m.orders >= end_orders) return {StopReason::OrderLimit, m.control, {}};
-    if (end_time && m.clock >= end_time) return {StopReason::TimeLimit, m.control, {}};
-    const std::uint64_t next = every ? (m.orders / every + 1) * every : 0;
-    const bool at_checkpoint = every && (!end_orders || next < end_orders);
-    const std::uint64_t stretch = at_checkpoint ? next - m.orders : end_orders ? end_orders - m.orders : 0;
-    Stop stop = m.run({stretch, end_time ? end_time - m.clock : 0});
-    // A stretch that ends at its own limit does not look at the interrupt flag.
-    if (stop.reason == StopReason::OrderLimit && m.interrupt) {
-      m.interrupt = false;
-      stop = {StopReason::Interrupted, m.control, {}};
-    }
-    if (every && stop.reason == StopReason::Interrupted) save_state(checkpoint, m);
-    if (!(at_checkpoint && stop.reason == StopReason::OrderLimit && m.orders == next)) return stop;
-    save_state(checkpoint, m);
-  }
-}
 
 int run_command(const RunOptions& o) {
   if (o.show_profile) {
@@ -148,8 +129,16 @@ int run_command(const RunOptions& o) {
   const std::uint64_t orders_before = o.resume.empty() ? m->orders : 0;
   const Nanoseconds clock_before = o.resume.empty() ? m->clock : 0;
   InterruptScope interrupts(*m);
-  const Stop stop = run_to_limits(*m, o.max_orders ? orders_before + o.max_orders : 0, clock_before + *max_time,
-                                  o.checkpoint_every, o.checkpoint);
+  RunWatch watch;
+  if (!o.per_pass.empty()) {
+    std::string why;
+    const monitor::Location at = monitor::parse_location(o.per_pass, monitor::Symbols(image.symbols), why);
+    if (!why.empty()) throw CLI::ValidationError("--per-pass", fmt::format("expected a label or a location (0012, 0012R), got {}", why));
+    watch.count_passes(*m, at.slot(), o.per_pass);
+  }
+  if (isatty(fileno(stderr)) != 0) watch.beat_every(*m, kHeartbeatSeconds, stderr);  // an endless loop shows
+  const Stop stop = watch.run_to_limits(*m, o.max_orders ? orders_before + o.max_orders : 0, clock_before + *max_time,
+                                        o.checkpoint_every, o.checkpoint);
   interrupts.run_over();
 
   // Outputs are written whole, and only once the run is over: all of them
@@ -165,6 +154,7 @@ int run_command(const RunOptions& o) {
   }
   fmt::print("{}", describe_stop(*m, stop));
   fmt::print("{}", describe_breakdown(*m, sections_of(image.symbols)));
+  fmt::print("{}", watch.describe_passes(*m));
   if (m->read_around.policy() != ReadAroundPolicy::Off) fmt::print("{}", m->read_around.report(8));
   for (const auto& w : m->warnings) fmt::print(stderr, "warning: {}\n", w);
   return exit_code(stop.reason);
@@ -197,6 +187,8 @@ void register_machine_commands(CLI::App& app) {
   add_count(run, "--seed", o->seed, "Seed of the injected faults", 0, ~std::uint64_t{0});
   run->add_flag("--stop-on-overflow", o->stop_on_overflow, "Stop when an order's result leaves the word");
   run->add_flag("-q,--quiet", o->quiet, "Do not echo the printer output");
+  run->add_option("--per-pass", o->per_pass,
+                  "Table machine time and orders between passes through this label or location (e.g. --per-pass cycle_end)");
   run->callback([o] {
     const int code = run_command(*o);
     if (code != 0) exit_with(code);

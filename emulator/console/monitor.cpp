@@ -165,6 +165,7 @@ Stop Monitor::go(const GoLimit& limit, bool show_each, bool check_first) {
   const Nanoseconds time_target = limit.time ? m_->clock + limit.time : kNoTimeLimit;
   const auto wall_start = std::chrono::steady_clock::now();
   const Nanoseconds clock_start = m_->clock;
+  const std::uint64_t orders_start = m_->orders;
   m_->interrupt = false;
   InterruptScope scope(m_.get(), interactive_);
   bool past_break = !check_first;  // the order at control runs even where a breakpoint is set
@@ -180,7 +181,7 @@ Stop Monitor::go(const GoLimit& limit, bool show_each, bool check_first) {
     } else if (show_each) {
       {
         const std::uint32_t at = m.control;
-        const std::uint32_t order = at < kSlots ? order_bits(m.memory[at / 2], at % 2 == 1) : 0;
+        const std::uint32_t order = at < kSlots ? join_order(m.order_to_run(at)) : 0;  // the order buffer's, after a self-store
         const std::uint64_t before = m.orders;
         s = m.step(1);
         if (m.orders != before)
@@ -197,10 +198,18 @@ Stop Monitor::go(const GoLimit& limit, bool show_each, bool check_first) {
       rl.max_orders = order_target == kNoOrderLimit ? 0 : order_target - m.orders;
       rl.max_time = time_target == kNoTimeLimit ? 0 : time_target - m.clock;
       if (throttle_) rl.max_time = rl.max_time ? std::min(rl.max_time, kThrottleSlice) : kThrottleSlice;
+      // At a rate: slices of a hundredth of a second's orders.
+      const std::uint64_t slice = throttle_rate_ > 0 ? std::max<std::uint64_t>(1, throttle_rate_ / 100) : 0;
+      if (slice != 0) rl.max_orders = rl.max_orders ? std::min(rl.max_orders, slice) : slice;
       s = m.run(rl);
       if (throttle_) {
         std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds(m.clock - clock_start));
         if (s.reason == StopReason::TimeLimit && m.clock < time_target) continue;
+      }
+      if (slice != 0) {
+        std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(static_cast<double>(m.orders - orders_start) /
+                                                                                  static_cast<double>(throttle_rate_)));
+        if (s.reason == StopReason::OrderLimit && m.orders < order_target) continue;
       }
     }
     past_break = false;
@@ -271,7 +280,14 @@ Outcome Monitor::execute(std::string_view line) {
   }
   const Command* c = find_command(name);
   if (c == nullptr) {
-    complain(fmt::format("unknown command \"{}\" (expected a command; \"help\" lists them)", name));
+    const std::vector<std::string> could = commands_starting(name);
+    if (could.size() > 1) {
+      std::string list;
+      for (const auto& n : could) list += (list.empty() ? "" : ", ") + n;
+      complain(fmt::format("command \"{}\" is ambiguous (expected more of one of: {})", name, list));
+    } else {
+      complain(fmt::format("unknown command \"{}\" (expected a command; \"help\" lists them)", name));
+    }
     return Outcome::Usage;
   }
   Outcome result = Outcome::Ok;

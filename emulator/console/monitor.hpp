@@ -80,6 +80,7 @@ class Monitor {
   const std::string& last_error() const { return last_error_; }
   int quit_code() const { return quit_code_; }
   void set_echo(bool on) { echo_ = on; }
+  void set_version(std::string v) { version_ = std::move(v); }  // for `show version` (the program's, given by the CLI)
 
   static std::vector<std::string> command_names();  // for completion and help
   static std::vector<std::string> keywords(std::string_view command);
@@ -96,7 +97,8 @@ class Monitor {
     bool formats = false;       // takes /o /f /i /s
   };
   static const std::vector<Command>& commands();
-  static const Command* find_command(std::string_view name);
+  static const Command* find_command(std::string_view name);  // a name, an alias or a unique prefix
+  static std::vector<std::string> commands_starting(std::string_view prefix);
 
   // Commands (monitor_commands.cpp).
   void cmd_help(Args& a);
@@ -122,6 +124,7 @@ class Monitor {
   void cmd_assert(Args& a);
   void cmd_echo(Args& a);
   void cmd_quit(Args& a);
+  void cmd_do(Args& a);
 
   // The run loop (monitor.cpp): runs to a stop the user should see, taking
   // breakpoint counts, candidates and command lists into account.
@@ -133,6 +136,8 @@ class Monitor {
   void changed_memory();
   void forget_execution();  // control moved by hand: no previous order
   std::string examine_word(std::uint32_t address, char format) const;
+  char take_switches(Args& a);  // -o -d -f -m: examine's /o /i /f /s
+  Word deposit_word(Args& a, char format, std::string_view what);
   std::string symbolic(Word w) const;
   std::string order_text(std::uint32_t order20) const;
   void print(std::string_view text);
@@ -152,7 +157,10 @@ class Monitor {
   std::string trace_path_;
   Range trace_range_{0, kMemoryWords - 1};
   Stop last_stop_;
-  bool throttle_ = false;
+  bool throttle_ = false;             // at the machine's own speed (set throttle 1953, throttle on)
+  std::uint64_t throttle_rate_ = 0;   // orders a wall-clock second (set throttle RATE); 0: none
+  std::string version_ = "(version not known)";
+  int do_depth_ = 0;                  // nested `do` scripts
   bool echo_ = false;
   bool in_actions_ = false;
   bool interactive_ = false;

@@ -13,6 +13,9 @@
 
 namespace maniac {
 
+extern const char* const kVersion;  // made at build time (sim/app/version.cmake), linked into the program
+extern const char* const kCommit;
+
 namespace {
 
 struct MonitorOptions {
@@ -23,6 +26,7 @@ struct MonitorOptions {
 int monitor_command(const MonitorOptions& o) {
   monitor::Monitor mon(std::cout, std::cerr, o.profile);
   mon.set_echo(o.echo);
+  mon.set_version(fmt::format("{} (commit {})", kVersion, kCommit));
   try {
     if (!o.image.empty()) mon.load_file(o.image);
     if (!o.tape.empty()) mon.load_file(o.tape, "tape");

@@ -3,11 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <ostream>
+#include <sstream>
 
 #include "emulator/atomic_file.hpp"
 #include "emulator/charset.hpp"
 #include "emulator/console/monitor.hpp"
+#include "emulator/input_limits.hpp"
 #include "emulator/state.hpp"
 #include "emulator/text_lines.hpp"
 #include "emulator/trace.hpp"
@@ -63,16 +66,19 @@ const std::vector<Monitor::Command>& Monitor::commands() {
        &Monitor::cmd_list},
       {"delete", "del", "delete N... | all", "delete breakpoints and watchpoints by number", "  delete 2\n  delete all\n",
        &Monitor::cmd_delete},
-      {"examine", "e x", "examine[/o|/f|/i|/s] WHAT...", "show registers or memory: octal, fraction and orders",
+      {"examine", "e x", "examine[/o|/f|/i|/s] [-o|-d|-f|-m] WHAT...", "show registers or memory: octal, fraction and orders",
        "WHAT is a register (A, R, control, clock, orders, overflow, tape), an address\n"
-       "(0012, xpos+3) or a range FROM..TO. /o octal only, /f fraction, /i integer, /s orders.\n"
-       "  examine A R control\n  examine xpos+3\n  e/s 0000..0007\n",
+       "(0012, xpos+3) or a range FROM..TO, LO-HI (octal numbers) or LO/N (N words).\n"
+       "/o octal only, /f fraction, /i integer, /s orders; SIMH's -o, -f, -d (integer), -m (orders) the same.\n"
+       "  examine A R control\n  examine xpos+3\n  e/s 0000..0007\n  ex -m 0-7\n  e 0100/4\n",
        &Monitor::cmd_examine, false, true},
-      {"deposit", "d", "deposit WHAT VALUE | LOCATION ORDER [ADDRESS] [ORDER [ADDRESS]]",
+      {"deposit", "d", "deposit [-o|-d|-f] WHAT VALUE | LOCATION ORDER [ADDRESS] [ORDER [ADDRESS]]",
        "set a register or memory: a word (octal, fraction, expression) or orders by mnemonic",
        "Words are octal as printed (17777777777777 is -1 as an integer), or a fraction\n"
        "with a point (-0.25), or an expression (-0o17, loop+1). A word takes two orders,\n"
-       "a half one; a range takes one word for all.\n"
+       "a half one; a range (FROM..TO, LO-HI, LO/N) takes one word for all. SIMH's switches:\n"
+       "-d the value is a decimal integer, -o its 40 bits in octal, -f a fraction.\n"
+       "  dep -d A -15\n"
        "  deposit A 0o17\n  deposit R -0.5\n  deposit control loop:R\n  deposit xpos 0.125\n"
        "  deposit 0012 LOAD 0100 ADD 0101\n  deposit 0012R JMPL loop\n  deposit 0100..0117 0\n",
        &Monitor::cmd_deposit},
@@ -89,21 +95,23 @@ const std::vector<Monitor::Command>& Monitor::commands() {
        "location and half, order, address, A and R before it, the clock in microseconds before it.\n"
        "  trace run.trace\n  trace loop.trace loop..loop+7\n  trace off\n",
        &Monitor::cmd_trace},
-      {"show", "", "show clock|registers|breakdown|readaround [N]|drum|printer|stop|symbols|profile|points",
+      {"show", "", "show clock|registers|breakdown|readaround [N]|drum|printer|stop|symbols|profile|points|version|devices",
        "show the machine's clock, time breakdown, read-around report, drum, printer, ...",
        "  show clock        machine time and orders executed\n"
-       "  show breakdown    time by order class and by program section (symbols sec.NAME)\n"
+       "  show breakdown    time by order class and by program section (symbols sec_NAME)\n"
        "  show readaround   the worst-disturbed spots (needs `set readaround count`)\n"
        "  show drum         which drum word is under the heads now\n"
-       "  show printer      what the printer has printed\n  show stop         why the machine last stopped\n",
+       "  show printer      what the printer has printed\n  show stop         why the machine last stopped\n"
+       "  show version      this program's version\n  show devices      the memory, drum, tape and printer\n",
        &Monitor::cmd_show},
       {"registers", "regs", "registers", "A, R, control, clock and the overflow flag on one screen", "  registers\n",
        &Monitor::cmd_show},
-      {"set", "", "set readaround POLICY [RATE [SEED]] | set overflow-stop on|off | set profile NAME | set echo on|off",
+      {"set", "", "set readaround POLICY [RATE [SEED]] | set overflow-stop on|off | set profile NAME | set echo on|off | set throttle RATE|1953|off",
        "change how the machine runs",
        "  set readaround count       count disturbances (policies: off count warn stop inject)\n"
        "  set readaround inject 1e-6 7   random bit errors, seed 7\n"
-       "  set overflow-stop on       stop when a result leaves the word\n  set profile ias\n",
+       "  set overflow-stop on       stop when a result leaves the word\n  set profile ias\n"
+       "  set throttle 50k           at most 50,000 orders a wall-clock second (1953: the profile's own speed)\n",
        &Monitor::cmd_set},
       {"throttle", "", "throttle [on|off]", "run at the machine's historical speed, or at full speed",
        "With throttle on, a run takes as long on the wall clock as on the machine's.\n  throttle on\n",
@@ -116,6 +124,10 @@ const std::vector<Monitor::Command>& Monitor::commands() {
        &Monitor::cmd_assert},
       {"echo", "", "echo TEXT...", "print a line (for scripts)", "  echo \"--- after the loop ---\"\n",
        &Monitor::cmd_echo},
+      {"do", "", "do FILE [ARG...]", "run the commands in a file, %1..%9 replaced by the arguments (SIMH's do)",
+       "It stops at the first command that fails, naming the file and line. %0 is the file's name, %% a per cent sign.\n"
+       "  do setup.mon prog.img 0100\n",
+       &Monitor::cmd_do},
       {"quit", "q exit", "quit [CODE|stop]", "leave the monitor (exit code CODE, or that of the last stop)",
        "  quit\n  quit stop      exit as `maniac run` would after the last stop\n", &Monitor::cmd_quit},
   };
@@ -133,7 +145,21 @@ const Monitor::Command* Monitor::find_command(std::string_view name) {
       rest.remove_prefix(space + 1);
     }
   }
-  return nullptr;
+  // As SIMH reads them: a unique prefix of a command's name (ex, dep, cont).
+  const Command* found = nullptr;
+  for (const auto& c : commands())
+    if (name.size() >= 2 && name.size() < c.name.size() && same_word(c.name.substr(0, name.size()), name)) {
+      if (found != nullptr) return nullptr;
+      found = &c;
+    }
+  return found;
+}
+
+std::vector<std::string> Monitor::commands_starting(std::string_view prefix) {
+  std::vector<std::string> out;
+  for (const auto& c : commands())
+    if (prefix.size() < c.name.size() && same_word(c.name.substr(0, prefix.size()), prefix)) out.emplace_back(c.name);
+  return out;
 }
 
 std::vector<std::string> Monitor::command_names() {
@@ -149,8 +175,8 @@ std::vector<std::string> Monitor::keywords(std::string_view command) {
   if (n == "help") return command_names();
   if (n == "load") return {"image", "tape", "drum", "state"};
   if (n == "save") return {"state", "drum", "printer", "image"};
-  if (n == "show") return {"clock", "registers", "breakdown", "readaround", "drum", "printer", "stop", "symbols", "profile", "points"};
-  if (n == "set") return {"readaround", "overflow-stop", "profile", "echo", "off", "count", "warn", "stop", "inject", "on"};
+  if (n == "show") return {"clock", "registers", "breakdown", "readaround", "drum", "printer", "stop", "symbols", "profile", "points", "version", "devices"};
+  if (n == "set") return {"readaround", "overflow-stop", "profile", "echo", "throttle", "off", "count", "warn", "stop", "inject", "on"};
   if (n == "break") return {"code", "count", "do"};
   if (n == "watch") return {"read", "write", "access"};
   if (n == "history") return {"size", "clear"};
@@ -208,7 +234,7 @@ std::string Monitor::examine_word(std::uint32_t address, char format) const {
   const Word w = m_->memory[address];
   std::string label;
   for (const auto& s : symbols_.all())
-    if (s.value == address) label += (label.empty() ? "  <" : ", ") + s.name;
+    if (s.value == address) label += (label.empty() ? "  <" : ", ") + s.name + (s.right ? ":R" : "");
   if (!label.empty()) label += ">";
   switch (format) {
     case 'o': return fmt::format("{:04o}: {}\n", address, octal_word(w));
@@ -424,9 +450,10 @@ void Monitor::cmd_delete(Args& a) {
 }
 
 void Monitor::cmd_examine(Args& a) {
+  const char sw = take_switches(a);
   if (a.done()) a.fail("expected a register (A, R, control, clock, ...) or an address");
   std::string out;
-  const char f = format_;
+  const char f = sw != 0 ? sw : format_;
   while (!a.done()) {
     const std::string t = a.peek()->text;
     const Register reg = register_named(t);
@@ -518,7 +545,48 @@ bool is_order_word(const Token* t) {
 
 }  // namespace
 
+// SIMH's switches before the arguments (-o octal, -d decimal, -f fraction,
+// -m symbolic: orders): the format they ask for, or 0 for none.
+char Monitor::take_switches(Args& a) {
+  char format = 0;
+  while (const Token* t = a.peek()) {
+    if (t->quoted || t->text.size() != 2 || t->text[0] != '-' || !std::isalpha(static_cast<unsigned char>(t->text[1]))) break;
+    switch (std::tolower(static_cast<unsigned char>(t->text[1]))) {
+      case 'o': format = 'o'; break;
+      case 'd': format = 'i'; break;
+      case 'f': format = 'f'; break;
+      case 'm': format = 's'; break;
+      default: a.fail(fmt::format("unknown switch {} (expected -o octal, -d decimal, -f fraction or -m orders)", t->text));
+    }
+    a.next("");
+  }
+  return format;
+}
+
+// A word to deposit, read as the switch asks: -d a signed decimal integer,
+// -o the 40 bits in octal, -f a fraction; otherwise any of the word forms.
+Word Monitor::deposit_word(Args& a, char format, std::string_view what) {
+  if (format != 'i' && format != 'o' && format != 'f') return a.word(symbols_, what);
+  const std::string t = a.next(what);
+  if (format == 'f') {
+    Word w;
+    const auto f = parse_fraction(t.find('.') == std::string::npos ? t + ".0" : t);
+    if (!f || !from_fraction(*f, w)) a.fail(fmt::format("expected a fraction -1 <= x < 1 (-f), got \"{}\"", t));
+    return w;
+  }
+  const bool negative = format == 'i' && t.starts_with('-');
+  const auto n = parse_number(std::string_view(t).substr(negative ? 1 : 0), format == 'i' ? 10 : 8);
+  if (format == 'o') {
+    if (!n || *n > kWordMask) a.fail(fmt::format("expected the word's 40 bits in octal (-o), got \"{}\"", t));
+    return from_bits(*n);
+  }
+  if (!n || *n > static_cast<std::uint64_t>(kWordMax) + (negative ? 1 : 0))
+    a.fail(fmt::format("expected a decimal integer from {} to {} (-d), got \"{}\"", kWordMin, kWordMax, t));
+  return negative ? -static_cast<Word>(*n) : static_cast<Word>(*n);
+}
+
 void Monitor::cmd_deposit(Args& a) {
+  const char format = take_switches(a);
   const std::string what = a.next("a register or an address to deposit into");
   const Register reg = register_named(what);
   Machine& m = *m_;
@@ -526,7 +594,7 @@ void Monitor::cmd_deposit(Args& a) {
     switch (reg) {
       case Register::A:
       case Register::R: {
-        const Word w = a.word(symbols_, "a word (octal such as 0o17, a fraction such as -0.5, or an expression)");
+        const Word w = deposit_word(a, format, "a word (octal such as 0o17, a fraction such as -0.5, or an expression)");
         a.expect_end();
         (reg == Register::A ? m.a : m.r) = w;
         print(fmt::format("{}: {}\n", reg == Register::A ? "A" : "R", octal_word(w)));
@@ -558,11 +626,13 @@ void Monitor::cmd_deposit(Args& a) {
     }
   }
   std::string why;
-  if (what.find("..") != std::string::npos) {
+  if (what.find("..") != std::string::npos || what.find('/') != std::string::npos ||
+      (what.find('-') != std::string::npos && std::isdigit(static_cast<unsigned char>(what[0])) &&
+       what.find_first_not_of("01234567-") == std::string::npos)) {
     // A range: one word into each.
     Args whole(what, a.command(), "");
-    const Range r = whole.range(symbols_, "a range FROM..TO");
-    const Word w = a.word(symbols_, "a word for every address of the range");
+    const Range r = whole.range(symbols_, "a range FROM..TO, LO-HI or LO/N");
+    const Word w = deposit_word(a, format, "a word for every address of the range");
     a.expect_end();
     for (std::uint32_t x = r.first; x <= r.last; ++x) {
       m.write(x, w);
@@ -594,9 +664,9 @@ void Monitor::cmd_deposit(Args& a) {
     print(examine_word(loc.word, 's'));
     return;
   }
-  if (loc.right)
+  if (loc.right && !loc.half_of_label)
     a.fail(fmt::format("a half-word takes an order (MNEMONIC ADDRESS), not a word; to set the word write {:04o}", loc.word));
-  const Word w = a.word(symbols_, "a word (octal, a fraction such as 0.25, an expression) or orders by mnemonic");
+  const Word w = deposit_word(a, format, "a word (octal, a fraction such as 0.25, an expression) or orders by mnemonic");
   a.expect_end();
   m.write(loc.word, w);
   changed_word(loc.word);
@@ -696,6 +766,19 @@ void Monitor::cmd_show(Args& a) {
   } else if (same_word(what, "clock")) {
     a.expect_end();
     print(fmt::format("clock: {} ns = {}; {} orders executed\n", m.clock, format_time(m.clock), m.orders));
+  } else if (same_word(what, "version")) {
+    a.expect_end();
+    print(fmt::format("maniac {}: an emulator of the IAS-family machine MANIAC I, profile {}\n", version_, m.profile().name));
+  } else if (same_word(what, "devices")) {
+    a.expect_end();
+    const Profile& p = m.profile();
+    std::string out = fmt::format("memory   Williams tubes, {} words of 40 bits{}\n", kMemoryWords,
+                                  image_path_.empty() ? "" : ", loaded from " + image_path_);
+    out += fmt::format("drum     {} words, {} a track, one revolution {}\n", p.drum_words, p.drum_words_per_track,
+                       format_time(p.drum_revolution));
+    out += fmt::format("tape     {} words, next {}{}\n", m.tape.words.size(), m.tape.position, m.tape.at_end() ? " (at the end)" : "");
+    out += fmt::format("printer  {} characters printed\n", m.printer.output.size());
+    print(out);
   } else if (same_word(what, "breakdown")) {
     a.expect_end();
     print(describe_breakdown(m, sections_));
@@ -733,7 +816,7 @@ void Monitor::cmd_show(Args& a) {
       return;
     }
     std::string out;
-    for (const auto& s : symbols_.all()) out += fmt::format("  {:<20} {:04o}\n", s.name, s.value);
+    for (const auto& s : symbols_.all()) out += fmt::format("  {:<20} {:04o}{}\n", s.name, s.value, s.right ? " R" : "");
     print(out);
   } else if (same_word(what, "profile")) {
     a.expect_end();
@@ -776,15 +859,85 @@ void Monitor::cmd_set(Args& a) {
   } else if (same_word(what, "echo")) {
     echo_ = on_off(a);
     a.expect_end();
+  } else if (same_word(what, "throttle")) {
+    // SIMH's form: a rate in orders a second (1000, 50k, 2M), 1953 for the profile's own speed, or off.
+    const std::string t = a.next("a rate in orders a second (such as 5000, 50k, 2M), 1953 or off");
+    a.expect_end();
+    throttle_rate_ = 0;
+    throttle_ = false;
+    if (same_word(t, "1953")) {
+      throttle_ = true;
+    } else if (!same_word(t, "off")) {
+      std::string digits = t;
+      std::uint64_t scale = 1;
+      if (!digits.empty() && (digits.back() == 'k' || digits.back() == 'K')) scale = 1000;
+      if (!digits.empty() && (digits.back() == 'm' || digits.back() == 'M')) scale = 1'000'000;
+      if (scale != 1) digits.pop_back();
+      const auto n = parse_number(digits, 10);
+      if (!n || *n == 0 || *n > (std::uint64_t{1} << 40) / scale)
+        a.fail(fmt::format("expected a rate in orders a second (such as 5000, 50k, 2M), 1953 or off, got \"{}\"", t));
+      throttle_rate_ = *n * scale;
+    }
+    print(throttle_ ? "throttle 1953: runs take the machine's own time\n"
+          : throttle_rate_ ? fmt::format("throttle: at most {} orders a second\n", throttle_rate_)
+                           : std::string("throttle off: runs go at full speed\n"));
   } else {
     a.fail(fmt::format("cannot set \"{}\"", what));
   }
 }
 
 void Monitor::cmd_throttle(Args& a) {
-  if (!a.done()) throttle_ = on_off(a);
+  if (!a.done()) {
+    throttle_ = on_off(a);
+    throttle_rate_ = 0;
+  }
   a.expect_end();
-  print(throttle_ ? "throttle on: runs take the machine's own time\n" : "throttle off: runs go at full speed\n");
+  print(throttle_ ? "throttle on: runs take the machine's own time\n"
+        : throttle_rate_ ? fmt::format("throttle: at most {} orders a second\n", throttle_rate_)
+                         : std::string("throttle off: runs go at full speed\n"));
+}
+
+// SIMH's `do FILE [ARG...]`: the file's commands, with %1..%9 replaced by
+// the arguments (%0 the file's name, %% a per cent sign); it stops at the
+// first command that fails, naming the file and line, as a script does.
+void Monitor::cmd_do(Args& a) {
+  const std::string path = a.next("a command file");
+  std::vector<std::string> args{path};
+  while (!a.done()) args.push_back(a.next(""));
+  if (args.size() > 10) a.fail("at most 9 arguments (%1..%9)");
+  if (do_depth_ >= 8) a.fail("do files nested more than 8 deep");
+  const std::string text = read_file(path, kMonitorScript);
+  std::istringstream in(text);
+  std::string line, failed;
+  int number = 0;
+  ++do_depth_;
+  const std::string where = where_;
+  Outcome last = Outcome::Ok;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::string expanded;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      if (line[i] == '%' && i + 1 < line.size() && line[i + 1] == '%') {
+        expanded += '%';
+        ++i;
+      } else if (line[i] == '%' && i + 1 < line.size() && line[i + 1] >= '0' && line[i + 1] <= '9') {
+        const std::size_t n = static_cast<std::size_t>(line[i + 1] - '0');
+        if (n < args.size()) expanded += args[n];
+        ++i;
+      } else {
+        expanded += line[i];
+      }
+    }
+    where_ = fmt::format("{}{}:{}: ", where, path, number);
+    last = execute(expanded);
+    if (last != Outcome::Ok) break;
+  }
+  where_ = where;
+  --do_depth_;
+  if (last == Outcome::Quit) quit_requested_ = true;
+  else if (last == Outcome::AssertFailed) throw AssertionFailed(fmt::format("do {}: stopped at line {} (an assertion failed)", path, number));
+  else if (last != Outcome::Ok) throw CommandError(fmt::format("do {}: stopped at line {}", path, number));
 }
 
 namespace {
@@ -894,7 +1047,7 @@ void Monitor::cmd_assert(Args& a) {
   std::string why;
   const Location loc = parse_location(lhs, symbols_, why);
   if (!why.empty()) a.fail(fmt::format("expected a register, stop, printer or an address to check, got {}", why));
-  if (loc.right) {
+  if (loc.right && (!loc.half_of_label || is_order_word(a.peek()))) {
     const Token* t = a.peek();
     if (!is_order_word(t)) a.fail("a half-word is compared with an order (MNEMONIC ADDRESS)");
     const std::uint32_t want = parse_order(a, symbols_);

@@ -131,17 +131,22 @@ std::optional<Nanoseconds> parse_time(std::string_view text, bool bare_is_ns) {
 }
 
 std::optional<std::uint32_t> Symbols::find(std::string_view name) const {
+  const Symbol* s = symbol(name);
+  return s ? std::optional<std::uint32_t>(s->value) : std::nullopt;
+}
+
+const Symbol* Symbols::symbol(std::string_view name) const {
   for (const auto& s : symbols_)
-    if (s.name == name) return s.value;
-  return std::nullopt;
+    if (s.name == name) return &s;
+  return nullptr;
 }
 
 std::string Symbols::name_of(std::uint32_t address) const {
   const Symbol* best = nullptr;
   for (const auto& s : symbols_) {
     if (s.value > address || address - s.value > 077) continue;
-    const bool section = s.name.starts_with("sec.");
-    if (best == nullptr || s.value > best->value || (s.value == best->value && !section && best->name.starts_with("sec.")))
+    auto section = [](const Symbol& t) { return t.name.starts_with("sec_") || t.name.starts_with("sec."); };
+    if (best == nullptr || s.value > best->value || (s.value == best->value && !section(s) && section(*best)))
       best = &s;
   }
   if (best == nullptr) return {};
@@ -217,6 +222,10 @@ Location parse_location(std::string_view text, const Symbols& symbols, std::stri
   }
   const auto v = evaluate(body, symbols, why);
   if (!v) return loc;
+  if (const Symbol* s = symbols.symbol(body); s != nullptr && s->right && !loc.right) {
+    loc.right = true;
+    loc.half_of_label = true;
+  }
   if (*v < 0 || *v >= static_cast<std::int64_t>(kMemoryWords)) {
     why = fmt::format("address {} is outside the memory (0000-1777)", *v < 0 ? fmt::format("-{:o}", -*v) : fmt::format("{:o}", *v));
     return loc;
@@ -304,10 +313,36 @@ Location Args::location(const Symbols& symbols, std::string_view what) {
   return loc;
 }
 
+namespace {
+bool plain_octal(std::string_view t) {
+  return !t.empty() && t.find_first_not_of("01234567") == std::string_view::npos;
+}
+}  // namespace
+
 Range Args::range(const Symbols& symbols, std::string_view what) {
   const std::string t = next(what);
   const auto dots = t.find("..");
   std::string why;
+  // SIMH's forms: LO-HI with both ends plain octal numbers (with a symbol,
+  // loop-1 is an expression: write loop..loop+7), and LO/N, N words from LO.
+  if (const auto dash = t.find('-'); dots == std::string::npos && dash != std::string::npos && dash > 0 &&
+                                     plain_octal(std::string_view(t).substr(0, dash)) &&
+                                     plain_octal(std::string_view(t).substr(dash + 1))) {
+    const Location a = parse_location(std::string_view(t).substr(0, dash), symbols, why);
+    if (!why.empty()) fail(fmt::format("expected {}, got {}", what, why));
+    const Location b = parse_location(std::string_view(t).substr(dash + 1), symbols, why);
+    if (!why.empty()) fail(fmt::format("expected {}, got {}", what, why));
+    if (b.word < a.word) fail(fmt::format("expected {}, got a range that runs backwards ({:04o}-{:04o})", what, a.word, b.word));
+    return {a.word, b.word};
+  }
+  if (const auto slash = t.find('/'); dots == std::string::npos && slash != std::string::npos && slash > 0) {
+    const Location a = parse_location(std::string_view(t).substr(0, slash), symbols, why);
+    if (!why.empty()) fail(fmt::format("expected {}, got {}", what, why));
+    const auto n = parse_number(std::string_view(t).substr(slash + 1), 10);
+    if (!n || *n == 0 || *n > kMemoryWords - a.word)
+      fail(fmt::format("expected {}, got \"{}\" (LO/N: N words from LO, N decimal, at least 1, within the memory)", what, t));
+    return {a.word, a.word + static_cast<std::uint32_t>(*n) - 1};
+  }
   if (dots == std::string::npos) {
     const Location loc = parse_location(t, symbols, why);
     if (!why.empty()) fail(fmt::format("expected {}, got {}", what, why));

@@ -8,8 +8,10 @@
 //     prefixes override: 0o17 octal, 0d15 decimal, 0x0f hexadecimal, 0b1111 binary;
 //   - a number with a point is a fraction: 0.5, -0.25, -1.0;
 //   - an address may be an expression of numbers and symbols: xpos+3, loop-1;
-//   - a half-word is a location with L or R: 0012R, loop:L, xpos+1:R;
-//   - a range is FROM..TO (inclusive);
+//   - a half-word is a location with L or R: 0012R, loop:L, xpos+1:R; a label
+//     on a right order names that order (its image symbol keeps its half);
+//   - a range is FROM..TO (inclusive), or as SIMH writes them LO-HI (plain
+//     octal numbers) and LO/N (N words, decimal);
 //   - a machine time has a unit: 250us, 1.5ms, 90s, 3min, 2h (ns also).
 #pragma once
 
@@ -49,7 +51,8 @@ bool same_word(std::string_view a, std::string_view b);  // ignoring case
 
 struct Location {
   std::uint32_t word = 0;
-  std::optional<bool> right;  // set when a half was named
+  std::optional<bool> right;  // set when a half was named (or is a right-order label's)
+  bool half_of_label = false;  // right set only by the label: a whole word may still go there
   std::uint32_t slot() const { return 2 * word + (right.value_or(false) ? 1 : 0); }
 };
 
@@ -67,6 +70,7 @@ class Symbols {
   Symbols() = default;
   explicit Symbols(std::vector<Symbol> symbols) : symbols_(std::move(symbols)) {}
   std::optional<std::uint32_t> find(std::string_view name) const;
+  const Symbol* symbol(std::string_view name) const;  // nullptr: none of that name
   // "xpos", "xpos+3" (octal offset) or empty when no symbol is near.
   std::string name_of(std::uint32_t address) const;
   const std::vector<Symbol>& all() const { return symbols_; }
@@ -97,7 +101,7 @@ class Args {
   // Typed readers; each consumes one word and throws with `what` on failure.
   std::uint64_t count(std::string_view what, std::uint64_t min = 1, std::uint64_t max = UINT64_MAX);
   Location location(const Symbols& symbols, std::string_view what);
-  Range range(const Symbols& symbols, std::string_view what);  // ADDR or FROM..TO
+  Range range(const Symbols& symbols, std::string_view what);  // ADDR, FROM..TO, LO-HI or LO/N
   Word word(const Symbols& symbols, std::string_view what);    // octal, fraction or expression
   Nanoseconds time(std::string_view what, bool bare_is_ns);
 

@@ -5,6 +5,7 @@ maniac_test(asm_tests
   round_trip_test.cpp
   large_program_test.cpp
   fuzz_regression_test.cpp
+  annotate_test.cpp
 )
 target_link_libraries(asm_tests PRIVATE maniac_asm)
 

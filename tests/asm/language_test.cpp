@@ -116,6 +116,22 @@ TEST(Halves, ExplicitHalfMustAgreeWithTheLabel) {
   expect_ok(assemble_text("LOAD 1\nr: ADD 2\nJMPL r:L\n"));
 }
 
+TEST(Halves, ARightOrderLabelKeepsItsHalfInTheImage) {
+  const Assembly a = assemble_text("top: LOAD n\nptens: ADD n\nHALT\nn: .word 1\n");
+  expect_ok(a);
+  const std::vector<Symbol>& s = a.image().symbols;
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[0], (Symbol{"ptens", 0, true}));
+  EXPECT_EQ(s[1], (Symbol{"top", 0, false}));
+  EXPECT_EQ(s[2], (Symbol{"n", 2, false}));
+  // The disassembler writes the label between the word's two orders, so it comes back on the right one.
+  const std::string text = disassemble(a.image());
+  EXPECT_NE(text.find("; 0000 L\nptens:\n"), std::string::npos) << text;
+  const Assembly back = assemble_text(text);
+  expect_ok(back);
+  EXPECT_EQ(back.image(), a.image());
+}
+
 TEST(Halves, LeftForcesANewWordWithThePadOrder) {
   const Assembly a = assemble_text("LOAD 1\n.left\nx: ADD 2\n");
   expect_ok(a);

@@ -21,7 +21,7 @@ target_link_libraries(emulator_tests PRIVATE maniac_emulator gmpxx gmp)
 add_executable(make_order_cases make_order_cases.cpp)
 target_link_libraries(make_order_cases PRIVATE maniac_emulator gmpxx gmp)
 
-maniac_test(machine_state_tests state_test.cpp formats_test.cpp profile_test.cpp machine_test.cpp)
+maniac_test(machine_state_tests state_test.cpp formats_test.cpp profile_test.cpp machine_test.cpp trace_test.cpp)
 target_link_libraries(machine_state_tests PRIVATE maniac_emulator)
 
 # emulator/atomic_file with its own fsync, which sees what is flushed and when.
@@ -76,3 +76,7 @@ maniac_cli_test(output_disk_full 1 "maniac: cannot write /dev/full: No space lef
 # The fast read-around model against the reference on the 1953 programs' own accesses.
 maniac_test(read_around_program_tests read_around_programs_test.cpp stop_cells_programs_test.cpp)
 target_link_libraries(read_around_program_tests PRIVATE maniac_programs maniac_emulator)
+
+# `maniac run`'s watch (emulator/console/run_watch.hpp): --per-pass and the heartbeat.
+maniac_test(run_watch_tests run_watch_test.cpp)
+target_link_libraries(run_watch_tests PRIVATE maniac_console)

@@ -2,6 +2,7 @@
 // read-around injects, which hooks must see as they see a store.
 #include <gtest/gtest.h>
 
+#include "emulator/run_report.hpp"
 #include "tests/emulator/machine_fixture.hpp"
 
 namespace maniac::test {
@@ -63,6 +64,34 @@ TEST(SlotFlags, AnyFollowsSetAndClear) {
   f.set(3);
   f.reset();
   EXPECT_FALSE(f.any() || f.test(3));
+}
+
+// Overflows are counted by the order that overflowed, so a program that
+// relies on the adder's wrap can tell its own wraps from a real overflow.
+TEST(Machine, OverflowsAreCountedByOrder) {
+  // 0: LOAD big | ADD big (0.75 + 0.75 wraps, each pass); 1: LOAD cnt | SUB one;
+  // 2: STOR cnt | JGEL 0 (three passes); 3: LOADN min (-(-1) wraps) | HALT.
+  auto m = load({{0, W(O(Op::Load, 4), O(Op::Add, 4))},
+                 {1, W(O(Op::Load, 5), O(Op::Sub, 6))},
+                 {2, W(O(Op::Store, 5), O(Op::JumpPlusLeft, 0))},
+                 {3, W(O(Op::LoadNeg, 7), O(Op::Halt))},
+                 {4, Word{3} << 37},
+                 {5, 2},
+                 {6, 1},
+                 {7, kWordMin}});
+  ASSERT_EQ(run_all(*m).reason, StopReason::Halt);
+  EXPECT_EQ(m->overflows, 4u);
+  EXPECT_EQ(m->overflows_at[Rt(0)], 3u);
+  EXPECT_EQ(m->overflows_at[L(3)], 1u);
+  EXPECT_EQ(describe_overflows(*m, 8), "overflows by order (2 orders):\n"
+                                       "  0000 R  ADD    0004            3\n"
+                                       "  0003 L  LOADN  0007            1\n");
+  EXPECT_EQ(describe_overflows(*m, 1), "overflows by order (2 orders):\n"
+                                       "  0000 R  ADD    0004            3\n"
+                                       "  (1 more order)\n");
+  m->reset();
+  EXPECT_EQ(m->overflows_at[Rt(0)], 0u);
+  EXPECT_EQ(describe_overflows(*m, 8), "");
 }
 
 }  // namespace

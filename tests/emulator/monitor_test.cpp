@@ -75,7 +75,7 @@ TEST_F(MonitorTest, DebuggingSessionOnTheSumProgram) {
   EXPECT_EQ(ok("break done count 3"), "breakpoint 1 at 0003\n");
   EXPECT_EQ(ok("run"), "stopped: breakpoint at 0003 L (JGEL   0000) [breakpoint 1, pass 3]\n");
   EXPECT_EQ(mon_.last_stop().reason, StopReason::Breakpoint);
-  EXPECT_EQ(ok("examine n"), "0100: 00000000000002  +3.637978807091713e-12    HALT   0000 | HALT   0002  <sec.data, n>\n");
+  EXPECT_EQ(ok("examine n"), "0100: 00000000000002  +3.637978807091713e-12    HALT   0000 | HALT   0002  <sec_data, n>\n");
   EXPECT_EQ(ok("examine/i sum"), "0101: 9\n");
   EXPECT_EQ(ok("examine/o A"), "A: 00000000000002\n");
   EXPECT_EQ(ok("list"), "  1  break 0003         hits 3, stops from pass 3\n");
@@ -150,25 +150,25 @@ TEST_F(MonitorTest, BadCommandsGetOneLineSayingWhatWasExpected) {
   ok("load " + kDir + "/sum.img");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"frobnicate", "error: unknown command \"frobnicate\" (expected a command; \"help\" lists them)\n"},
-      {"examine", "error: examine: expected a register (A, R, control, clock, ...) or an address; usage: examine[/o|/f|/i|/s] WHAT...\n"},
+      {"examine", "error: examine: expected a register (A, R, control, clock, ...) or an address; usage: examine[/o|/f|/i|/s] [-o|-d|-f|-m] WHAT...\n"},
       {"examine 2000", "error: examine: expected a register (A, R, control, clock, orders, overflow, tape), an address or a range, "
-                       "got address 2000 is outside the memory (0000-1777); usage: examine[/o|/f|/i|/s] WHAT...\n"},
+                       "got address 2000 is outside the memory (0000-1777); usage: examine[/o|/f|/i|/s] [-o|-d|-f|-m] WHAT...\n"},
       {"examine nosuch+1", "error: examine: expected a register (A, R, control, clock, orders, overflow, tape), an address or a "
-                           "range, got unknown symbol \"nosuch\"; usage: examine[/o|/f|/i|/s] WHAT...\n"},
+                           "range, got unknown symbol \"nosuch\"; usage: examine[/o|/f|/i|/s] [-o|-d|-f|-m] WHAT...\n"},
       {"examine/q A", "error: examine: unknown format /q (expected /o octal, /f fraction, /i integer or /s symbolic); usage: "
-                      "examine[/o|/f|/i|/s] WHAT...\n"},
+                      "examine[/o|/f|/i|/s] [-o|-d|-f|-m] WHAT...\n"},
       {"step/o", "error: step: takes no /o format (only examine does); usage: step [N]\n"},
       {"step 0", "error: step: expected a number of orders to step (decimal, at least 1), got \"0\"; usage: step [N]\n"},
       {"step 1 2", "error: step: unexpected \"2\"; usage: step [N]\n"},
       {"deposit A 1.5", "error: deposit: expected a word (octal such as 0o17, a fraction such as -0.5, or an expression), got "
-                        "fraction 1.5 is outside -1 <= x < 1; usage: deposit WHAT VALUE | LOCATION ORDER [ADDRESS] [ORDER "
+                        "fraction 1.5 is outside -1 <= x < 1; usage: deposit [-o|-d|-f] WHAT VALUE | LOCATION ORDER [ADDRESS] [ORDER "
                         "[ADDRESS]]\n"},
       {"deposit 0012 LOAD 0100", "error: deposit: expected a second order for the right half of 0012 (or name one half: "
-                                 "0012L); usage: deposit WHAT VALUE | LOCATION ORDER [ADDRESS] [ORDER [ADDRESS]]\n"},
+                                 "0012L); usage: deposit [-o|-d|-f] WHAT VALUE | LOCATION ORDER [ADDRESS] [ORDER [ADDRESS]]\n"},
       {"deposit 0012L FOO 1", "error: deposit: a half-word takes an order (MNEMONIC ADDRESS), not a word; to set the word "
-                              "write 0012; usage: deposit WHAT VALUE | LOCATION ORDER [ADDRESS] [ORDER [ADDRESS]]\n"},
+                              "write 0012; usage: deposit [-o|-d|-f] WHAT VALUE | LOCATION ORDER [ADDRESS] [ORDER [ADDRESS]]\n"},
       {"deposit clock 5", "error: deposit: clock cannot be deposited (the clock and the counters are the machine's; reset "
-                          "clears them); usage: deposit WHAT VALUE | LOCATION ORDER [ADDRESS] [ORDER [ADDRESS]]\n"},
+                          "clears them); usage: deposit [-o|-d|-f] WHAT VALUE | LOCATION ORDER [ADDRESS] [ORDER [ADDRESS]]\n"},
       {"break", "error: break: expected a location (0012, loop, 0012R, loop:R) or code ORDER; usage: break LOCATION|code "
                 "ORDER [count N] [do COMMAND; ...]\n"},
       {"break code FOO", "error: break: expected an order code (a mnemonic such as MUL, or an octal code below 400), got "
@@ -188,10 +188,10 @@ TEST_F(MonitorTest, BadCommandsGetOneLineSayingWhatWasExpected) {
                                  "time-limit, ...), got \"stopped\"; usage: assert WHAT OP VALUE\n"},
       {"echo \"open", "error: unterminated string (expected a closing \")\n"},
       {"show everything", "error: show: cannot show \"everything\"; usage: show "
-                          "clock|registers|breakdown|readaround [N]|drum|printer|stop|symbols|profile|points\n"},
+                          "clock|registers|breakdown|readaround [N]|drum|printer|stop|symbols|profile|points|version|devices\n"},
       {"set readaround sometimes", "error: set: expected a read-around policy (off, count, warn, stop or inject), got "
                                    "\"sometimes\"; usage: set readaround POLICY [RATE [SEED]] | set overflow-stop on|off "
-                                   "| set profile NAME | set echo on|off\n"},
+                                   "| set profile NAME | set echo on|off | set throttle RATE|1953|off\n"},
       {"throttle maybe", "error: throttle: expected on or off, got \"maybe\"; usage: throttle [on|off]\n"},
   };
   for (const auto& [line, message] : cases) EXPECT_EQ(bad(line), message) << line;
@@ -253,6 +253,93 @@ TEST_F(MonitorTest, WordBreakpointStopsOnceAPassAndHalfBreakpointAtItsHalf) {
   EXPECT_EQ(mon_.machine().control, 5u);
   ok("step");  // the first order runs even where the breakpoint is
   EXPECT_EQ(mon_.machine().control, 6u);
+}
+
+// A label on a right order (image version 2: `sym NAME VALUE R`) names that
+// order: `break ptens` stops at 0001 R, not at the left order of its word.
+TEST_F(MonitorTest, ARightOrderLabelStopsAtItsHalf) {
+  write("half.img", "maniac-image 2\nsym top 0000\nsym ptens 0001 R\nsym n 0003\n"
+                    "0000 00040014240000\n0001 00240014050003\n0002 00000000000000\n0003 00000000000001\n");
+  ok("load half.img");
+  ok("break ptens");
+  ok("run");
+  EXPECT_EQ(mon_.machine().control, 3u);  // 0001 R
+  EXPECT_EQ(mon_.machine().orders, 3u);   // LOAD n, LSH 0, ADD n
+  EXPECT_NE(ok("show symbols").find("ptens                0001 R"), std::string::npos);
+  ok("deposit control 0");
+  ok("deposit control ptens");
+  EXPECT_EQ(mon_.machine().control, 3u);
+  ok("deposit ptens LOAD n");  // the label's half takes an order
+  EXPECT_EQ(order_at(mon_.machine().memory[1], true).code, static_cast<unsigned>(Op::Load));
+  EXPECT_EQ(order_at(mon_.machine().memory[1], false).code, static_cast<unsigned>(Op::Add));
+  ok("deposit ptens 0.5");  // and a whole word still goes in its word
+  EXPECT_EQ(mon_.machine().memory[1], Word{1} << 38);
+}
+
+// SIMH's console habits: LO-HI and LO/N ranges, unique prefixes, -o -d -f -m
+// switches, do FILE with %1, show version and devices, set throttle RATE.
+TEST_F(MonitorTest, SimhRangesPrefixesAndSwitches) {
+  ok("load " + kDir + "/sum.img");
+  const std::string dotted = ok("examine 0..3");
+  EXPECT_EQ(ok("examine 0-3"), dotted);
+  EXPECT_EQ(ok("e 0/4"), dotted);
+  EXPECT_EQ(ok("ex 0100/1"), ok("examine 0100"));
+  EXPECT_EQ(std::count(dotted.begin(), dotted.end(), '\n'), 4);
+  EXPECT_NE(bad("e 3-0").find("runs backwards (0003-0000)"), std::string::npos);
+  EXPECT_NE(bad("e 0/0").find("LO/N: N words from LO"), std::string::npos);
+  EXPECT_NE(bad("e 1777/2").find("within the memory"), std::string::npos);
+  EXPECT_EQ(ok("examine n-1"), ok("examine 0077"));  // with a symbol, '-' is still subtraction
+  // Unique prefixes: dep, exa, cont; "de" could be delete or deposit.
+  EXPECT_EQ(ok("dep A 5"), "A: 00000000000005\n");
+  EXPECT_EQ(ok("exa/o A"), "A: 00000000000005\n");
+  EXPECT_EQ(bad("de A 5"), "error: command \"de\" is ambiguous (expected more of one of: delete, deposit)\n");
+  EXPECT_EQ(bad("zz"), "error: unknown command \"zz\" (expected a command; \"help\" lists them)\n");
+  // Switches: -m orders, -o octal, -d integer, -f fraction; deposit -d, -f, -o.
+  EXPECT_EQ(ok("e -m 0"), ok("e/s 0"));
+  EXPECT_EQ(ok("e -o 0100"), ok("e/o 0100"));
+  EXPECT_EQ(ok("e -d 0100"), "0100: 5\n");
+  EXPECT_EQ(ok("e -f A"), ok("e/f A"));
+  ok("dep -d A -15");
+  EXPECT_EQ(mon_.machine().a, -15);
+  ok("dep -f R 0.5");
+  EXPECT_EQ(mon_.machine().r, Word{1} << 38);
+  ok("dep -o 0100 17");
+  EXPECT_EQ(mon_.machine().memory[0100], 017);
+  ok("dep -d 0-1 7");
+  EXPECT_EQ(mon_.machine().memory[0], 7);
+  EXPECT_EQ(mon_.machine().memory[1], 7);
+  EXPECT_NE(bad("e -q 0").find("unknown switch -q"), std::string::npos);
+  EXPECT_NE(bad("dep -d A 0.5").find("expected a decimal integer"), std::string::npos);
+}
+
+TEST_F(MonitorTest, SimhDoFilesShowAndThrottle) {
+  ok("load " + kDir + "/sum.img");
+  write("set.mon", "# %0 sets %1 to %2\ndeposit %1 %2\nassert %1 == %2\necho 100%%\n");
+  EXPECT_EQ(ok("do set.mon A 0o17"), "A: 00000000000017\n100%\n");
+  EXPECT_EQ(mon_.machine().a, 017);
+  write("fails.mon", "deposit A 1\nassert A == 2\ndeposit A 3\n");
+  EXPECT_EQ(bad("do fails.mon", Outcome::AssertFailed),
+            "fails.mon:2: assertion failed: A is 00000000000001, expected == 00000000000002\n"
+            "error: do fails.mon: stopped at line 2 (an assertion failed)\n");
+  EXPECT_EQ(mon_.machine().a, 1);  // line 3 did not run
+  EXPECT_NE(bad("do no-such.mon", Outcome::Failed).find("no-such.mon"), std::string::npos);
+  mon_.set_version("9.9 (commit abc)");
+  EXPECT_EQ(ok("show version"), "maniac 9.9 (commit abc): an emulator of the IAS-family machine MANIAC I, profile maniac\n");
+  const std::string devices = ok("sh devices");
+  EXPECT_NE(devices.find("memory   Williams tubes, 1024 words of 40 bits, loaded from"), std::string::npos) << devices;
+  EXPECT_NE(devices.find("tape     0 words, next 0 (at the end)"), std::string::npos) << devices;
+  EXPECT_EQ(ok("set throttle 50k"), "throttle: at most 50000 orders a second\n");
+  EXPECT_EQ(ok("set throttle 1953"), "throttle 1953: runs take the machine's own time\n");
+  EXPECT_EQ(ok("set throttle off"), "throttle off: runs go at full speed\n");
+  EXPECT_NE(bad("set throttle fast").find("expected a rate in orders a second"), std::string::npos);
+  // 300 orders at 2,000 a second take at least 0.15 s of wall-clock time (a bound the sleep guarantees, not a speed).
+  write("loop.img", "maniac-image 2\n0000 00640000240000\n");
+  ok("load loop.img");
+  ok("set throttle 2000");
+  const auto start = std::chrono::steady_clock::now();
+  ok("run 300");
+  EXPECT_EQ(mon_.machine().orders, 300u);
+  EXPECT_GE(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(145));
 }
 
 TEST_F(MonitorTest, LimitsTraceAndReports) {
