@@ -230,7 +230,7 @@ class Encoder {
         break;
     }
     // An explicit left/right order must agree with a target that has a half.
-    if (s.pair == nullptr && v.half != Half::None) {
+    if (s.pair == nullptr && !s.half_named && v.half != Half::None) {
       const Op op = info->op;
       const bool left_order = op == Op::JumpLeft || op == Op::JumpPlusLeft || op == Op::StoreAddrLeft;
       const bool right_order = op == Op::JumpRight || op == Op::JumpPlusRight || op == Op::StoreAddrRight;

@@ -20,4 +20,11 @@ struct NotationMatch {
 // `text` is the statement with labels and comment removed.
 NotationMatch match_notation(std::string_view text);
 
+// Stallings' notation (IASSim's), the order table's third form: the operation
+// word (LOAD, ADD, SUB, MUL, DIV, JUMP, JUMP+, STOR) and the operand's form
+// (M(x), -M(x), |M(x)|, -|M(x)|, MQ,M(x), MQ, M(x,0:19), M(x,20:39), M(x,8:19),
+// M(x,28:39)), case and blanks ignored but for a word break after the
+// operation word (LOADM (x) is the mnemonic LOADM), x an address expression.
+NotationMatch match_stallings(std::string_view text);
+
 }  // namespace maniac::assembly

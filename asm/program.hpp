@@ -73,6 +73,7 @@ struct Statement {
   std::vector<LabelDef> labels;
   const OrderInfo* order = nullptr;  // Kind::Order, unless a half pair
   const HalfPair* pair = nullptr;
+  bool half_named = false;  // Stallings' M(x,20:39): the form names the half, whatever x's label says
   int head_column = 0;  // the mnemonic or directive
   int head_width = 1;
   std::vector<Argument> args;

@@ -273,6 +273,14 @@ class Reader {
       error(li, column, static_cast<int>(n), fmt::format("unknown directive '{}'", name));
       return;
     }
+    // Stallings' notation first: LOAD M(x) begins with a mnemonic but is not one.
+    if (const NotationMatch st = match_stallings(rest); st.order != nullptr) {
+      const std::string_view operand = st.has_operand ? rest.substr(st.operand_begin, st.operand_end - st.operand_begin) : std::string_view();
+      order_statement(li, st.order, nullptr, column, static_cast<int>(rest.size()), operand,
+                      column + static_cast<int>(st.has_operand ? st.operand_begin : rest.size()), std::move(found), true,
+                      st.order->stallings.find(':') != std::string_view::npos);
+      return;
+    }
     // A mnemonic, a half pair or a macro name, ended by a blank or the line's end.
     size_t w = 0;
     while (w < rest.size() && identifier_char(rest[w])) ++w;
@@ -321,9 +329,10 @@ class Reader {
 
   void order_statement(int li, const OrderInfo* order, const HalfPair* pair, int column, int width,
                        std::string_view operand, int operand_column, std::vector<LabelDef> found,
-                       bool by_notation = false) {
+                       bool by_notation = false, bool half_named = false) {
     Statement s;
     s.kind = Statement::Kind::Order;
+    s.half_named = half_named;
     s.line = li;
     s.order = order;
     s.pair = pair;

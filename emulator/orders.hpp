@@ -78,6 +78,7 @@ struct OrderInfo {
   Op op;
   std::string_view mnemonic;  // modern mnemonic, as the assembler reads it
   std::string_view notation;  // von Neumann's notation (x stands for the address)
+  std::string_view stallings; // Stallings' (and IASSim's) notation, LOAD M(x); empty: none
   Operand operand;
   TimeClass time_class;
   bool writes_memory;         // stores and input: the decoder must re-read code
@@ -85,33 +86,33 @@ struct OrderInfo {
 };
 
 inline constexpr std::array<OrderInfo, kOpCount> kOrders{{
-    {Op::Halt, "HALT", "Halt", Operand::None, TimeClass::Halt, false, "stop the machine"},
-    {Op::Load, "LOAD", "S(x)->Ac+", Operand::Memory, TimeClass::AddType, false, "A <- M(x)"},
-    {Op::LoadNeg, "LOADN", "S(x)->Ac-", Operand::Memory, TimeClass::AddType, false, "A <- -M(x)"},
-    {Op::LoadAbs, "LOADM", "S(x)->AcM", Operand::Memory, TimeClass::AddType, false, "A <- |M(x)|"},
-    {Op::LoadNegAbs, "LOADNM", "S(x)->Ac-M", Operand::Memory, TimeClass::AddType, false, "A <- -|M(x)|"},
-    {Op::Add, "ADD", "S(x)->Ah+", Operand::Memory, TimeClass::AddType, false, "A <- A + M(x)"},
-    {Op::Sub, "SUB", "S(x)->Ah-", Operand::Memory, TimeClass::AddType, false, "A <- A - M(x)"},
-    {Op::AddAbs, "ADDM", "S(x)->AhM", Operand::Memory, TimeClass::AddType, false, "A <- A + |M(x)|"},
-    {Op::SubAbs, "SUBM", "S(x)->Ah-M", Operand::Memory, TimeClass::AddType, false, "A <- A - |M(x)|"},
-    {Op::LoadR, "LOADR", "S(x)->R", Operand::Memory, TimeClass::AddType, false, "R <- M(x)"},
-    {Op::RToA, "RTOA", "R->A", Operand::None, TimeClass::AddType, false, "A <- R"},
-    {Op::Mul, "MUL", "S(x)*R->A", Operand::Memory, TimeClass::Multiply, false, "A:R <- M(x) * R"},
-    {Op::Div, "DIV", "A/S(x)->R", Operand::Memory, TimeClass::Divide, false, "R <- A / M(x), A <- remainder"},
-    {Op::JumpLeft, "JMPL", "Cu->S(x)", Operand::JumpTarget, TimeClass::Transfer, false, "go to the left order of x"},
-    {Op::JumpRight, "JMPR", "Cu'->S(x)", Operand::JumpTarget, TimeClass::Transfer, false, "go to the right order of x"},
-    {Op::JumpPlusLeft, "JGEL", "Cc->S(x)", Operand::JumpTarget, TimeClass::Transfer, false, "if A >= 0 go to the left order of x"},
-    {Op::JumpPlusRight, "JGER", "Cc'->S(x)", Operand::JumpTarget, TimeClass::Transfer, false, "if A >= 0 go to the right order of x"},
-    {Op::Store, "STOR", "At->S(x)", Operand::Memory, TimeClass::Store, true, "M(x) <- A"},
-    {Op::StoreAddrLeft, "STAL", "Ap->S(x)", Operand::Memory, TimeClass::AddressStore, true, "left address field of M(x) <- low 12 bits of A (Stallings' reading)"},
-    {Op::StoreAddrRight, "STAR", "Ap'->S(x)", Operand::Memory, TimeClass::AddressStore, true, "right address field of M(x) <- low 12 bits of A (Stallings' reading)"},
-    {Op::ShiftLeft, "LSH", "L", Operand::Count, TimeClass::Shift, false, "A <- A * 2^x"},
-    {Op::ShiftRight, "RSH", "R", Operand::Count, TimeClass::Shift, false, "A <- A / 2^x (toward minus infinity)"},
-    {Op::DrumRead, "DRD", "Dr->S(x)", Operand::Memory, TimeClass::Drum, true, "drum block named by A -> M(x)..."},
-    {Op::DrumWrite, "DWR", "S(x)->Dr", Operand::Memory, TimeClass::Drum, false, "M(x)... -> drum block named by A"},
-    {Op::TapeRead, "INP", "T->S(x)", Operand::Memory, TimeClass::Tape, true, "M(x) <- next word of the input tape"},
-    {Op::PrintWord, "PRW", "S(x)->P", Operand::Memory, TimeClass::Printer, false, "print M(x) as 14 octal digits"},
-    {Op::PrintChar, "PRC", "x->P", Operand::Character, TimeClass::Printer, false, "print character x"},
+    {Op::Halt, "HALT", "Halt", "", Operand::None, TimeClass::Halt, false, "stop the machine"},
+    {Op::Load, "LOAD", "S(x)->Ac+", "LOAD M(x)", Operand::Memory, TimeClass::AddType, false, "A <- M(x)"},
+    {Op::LoadNeg, "LOADN", "S(x)->Ac-", "LOAD -M(x)", Operand::Memory, TimeClass::AddType, false, "A <- -M(x)"},
+    {Op::LoadAbs, "LOADM", "S(x)->AcM", "LOAD |M(x)|", Operand::Memory, TimeClass::AddType, false, "A <- |M(x)|"},
+    {Op::LoadNegAbs, "LOADNM", "S(x)->Ac-M", "LOAD -|M(x)|", Operand::Memory, TimeClass::AddType, false, "A <- -|M(x)|"},
+    {Op::Add, "ADD", "S(x)->Ah+", "ADD M(x)", Operand::Memory, TimeClass::AddType, false, "A <- A + M(x)"},
+    {Op::Sub, "SUB", "S(x)->Ah-", "SUB M(x)", Operand::Memory, TimeClass::AddType, false, "A <- A - M(x)"},
+    {Op::AddAbs, "ADDM", "S(x)->AhM", "ADD |M(x)|", Operand::Memory, TimeClass::AddType, false, "A <- A + |M(x)|"},
+    {Op::SubAbs, "SUBM", "S(x)->Ah-M", "SUB |M(x)|", Operand::Memory, TimeClass::AddType, false, "A <- A - |M(x)|"},
+    {Op::LoadR, "LOADR", "S(x)->R", "LOAD MQ,M(x)", Operand::Memory, TimeClass::AddType, false, "R <- M(x)"},
+    {Op::RToA, "RTOA", "R->A", "LOAD MQ", Operand::None, TimeClass::AddType, false, "A <- R"},
+    {Op::Mul, "MUL", "S(x)*R->A", "MUL M(x)", Operand::Memory, TimeClass::Multiply, false, "A:R <- M(x) * R"},
+    {Op::Div, "DIV", "A/S(x)->R", "DIV M(x)", Operand::Memory, TimeClass::Divide, false, "R <- A / M(x), A <- remainder"},
+    {Op::JumpLeft, "JMPL", "Cu->S(x)", "JUMP M(x,0:19)", Operand::JumpTarget, TimeClass::Transfer, false, "go to the left order of x"},
+    {Op::JumpRight, "JMPR", "Cu'->S(x)", "JUMP M(x,20:39)", Operand::JumpTarget, TimeClass::Transfer, false, "go to the right order of x"},
+    {Op::JumpPlusLeft, "JGEL", "Cc->S(x)", "JUMP+ M(x,0:19)", Operand::JumpTarget, TimeClass::Transfer, false, "if A >= 0 go to the left order of x"},
+    {Op::JumpPlusRight, "JGER", "Cc'->S(x)", "JUMP+ M(x,20:39)", Operand::JumpTarget, TimeClass::Transfer, false, "if A >= 0 go to the right order of x"},
+    {Op::Store, "STOR", "At->S(x)", "STOR M(x)", Operand::Memory, TimeClass::Store, true, "M(x) <- A"},
+    {Op::StoreAddrLeft, "STAL", "Ap->S(x)", "STOR M(x,8:19)", Operand::Memory, TimeClass::AddressStore, true, "left address field of M(x) <- low 12 bits of A (Stallings' reading)"},
+    {Op::StoreAddrRight, "STAR", "Ap'->S(x)", "STOR M(x,28:39)", Operand::Memory, TimeClass::AddressStore, true, "right address field of M(x) <- low 12 bits of A (Stallings' reading)"},
+    {Op::ShiftLeft, "LSH", "L", "LSH", Operand::Count, TimeClass::Shift, false, "A <- A * 2^x"},
+    {Op::ShiftRight, "RSH", "R", "RSH", Operand::Count, TimeClass::Shift, false, "A <- A / 2^x (toward minus infinity)"},
+    {Op::DrumRead, "DRD", "Dr->S(x)", "", Operand::Memory, TimeClass::Drum, true, "drum block named by A -> M(x)..."},
+    {Op::DrumWrite, "DWR", "S(x)->Dr", "", Operand::Memory, TimeClass::Drum, false, "M(x)... -> drum block named by A"},
+    {Op::TapeRead, "INP", "T->S(x)", "", Operand::Memory, TimeClass::Tape, true, "M(x) <- next word of the input tape"},
+    {Op::PrintWord, "PRW", "S(x)->P", "", Operand::Memory, TimeClass::Printer, false, "print M(x) as 14 octal digits"},
+    {Op::PrintChar, "PRC", "x->P", "", Operand::Character, TimeClass::Printer, false, "print character x"},
 }};
 
 constexpr const OrderInfo* order_info(unsigned code) {

@@ -47,6 +47,33 @@ TEST(Orders, EveryMnemonicAndNotationAssemblesToItsCode) {
   }
 }
 
+// Stallings' (IASSim's) notation, the order table's third column, assembles
+// to the same code as the mnemonic; LOADM (x) stays the mnemonic LOADM.
+TEST(Orders, EveryStallingsFormAssemblesToItsCode) {
+  for (const OrderInfo& o : kOrders) {
+    if (o.stallings.find(' ') == std::string_view::npos) continue;
+    std::string text(o.stallings);
+    if (const size_t x = text.find('x'); x != std::string::npos) text.replace(x, 1, "12");
+    for (const std::string& written : {text, [&] {
+           std::string lower;
+           for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+           return lower;
+         }()}) {
+      const Assembly a = assemble_text(written + "\n");
+      expect_ok(a);
+      EXPECT_EQ(left(a, 0).code, code(o.op)) << written;
+      EXPECT_EQ(left(a, 0).address, o.stallings.find('x') == std::string_view::npos ? 0 : 12) << written;
+    }
+  }
+  const Assembly a = assemble_text("x: LOAD M(x + 1)\nJUMP +M(x, 20:39)\nLOADM (x)\nSTOR M(x,28:39)\n");
+  expect_ok(a);
+  EXPECT_EQ(left(a, 0).code, code(Op::Load));
+  EXPECT_EQ(left(a, 0).address, 1);
+  EXPECT_EQ(right(a, 0).code, code(Op::JumpPlusRight));
+  EXPECT_EQ(left(a, 1).code, code(Op::LoadAbs));
+  EXPECT_EQ(right(a, 1).code, code(Op::StoreAddrRight));
+}
+
 TEST(Orders, MnemonicsIgnoreCaseAndNotationIgnoresSpaces) {
   const Assembly a = assemble_text("load 5\nS( 5 ) -> Ac -\n");
   expect_ok(a);
