@@ -186,12 +186,13 @@ class LayoutPass {
         return;
       case Statement::Kind::Order: {
         if (!in_memory(s, "an order")) return;
+        if (s.pair_word) align(s);  // a .pair is a data word
         s.section = Section::Memory;
         s.placed = true;
         s.address = word_;
         s.half = right_next_ ? Half::Right : Half::Left;
         s.here = {word_, s.half};
-        bind_pending(s.here);
+        bind_pending(s.pair_word ? Value{word_, Half::None} : s.here);
         occupy_half(word_, right_next_, index, s);
         if (right_next_) ++word_;
         right_next_ = !right_next_;

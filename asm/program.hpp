@@ -74,6 +74,7 @@ struct Statement {
   const OrderInfo* order = nullptr;  // Kind::Order, unless a half pair
   const HalfPair* pair = nullptr;
   bool half_named = false;  // Stallings' M(x,20:39): the form names the half, whatever x's label says
+  bool pair_word = false;   // the left order of a .pair: starts a word, its labels name the word (no half)
   int head_column = 0;  // the mnemonic or directive
   int head_width = 1;
   std::vector<Argument> args;

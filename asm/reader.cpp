@@ -264,6 +264,11 @@ class Reader {
         error(li, column, 5, ".endm without .macro");
         return;
       }
+      if (name == ".pair") {
+        labels_only();
+        order_pair(li, code, column, args, args_column, include_depth, expansion_depth);
+        return;
+      }
       for (const Directive& d : kDirectives) {
         if (d.name != name) continue;
         if (d.kind == Statement::Kind::Equ) no_labels_here(".equ");
@@ -325,6 +330,41 @@ class Reader {
             fmt::format("cannot read '{}' as an order (expected a mnemonic such as LOAD, von Neumann's notation such "
                         "as S(x)->Ac+, a macro or a directive)",
                         rest));
+  }
+
+  // `.pair ORDER [| ORDER]`: two orders as one data word: it starts a word
+  // and its labels name the word, with no half (a template a program copies
+  // into its code). Each half is read as an order line is; a missing right
+  // half is the pad order.
+  void order_pair(int li, std::string_view code, int column, std::string_view args, int args_column, int include_depth,
+                  int expansion_depth) {
+    const size_t bar = args.find('|');
+    const std::string_view halves[2] = {args.substr(0, bar), bar == std::string_view::npos ? std::string_view() : args.substr(bar + 1)};
+    const size_t offsets[2] = {static_cast<size_t>(args_column), static_cast<size_t>(args_column) + bar + 1};
+    if (halves[0].find_first_not_of(" \t") == std::string_view::npos) {
+      error(li, column, 5, ".pair needs an order (.pair LOAD x | ADD y)");
+      return;
+    }
+    if (bar != std::string_view::npos && halves[1].find('|') != std::string_view::npos) {
+      error(li, args_column + static_cast<int>(bar + 1 + halves[1].find('|')), 1, ".pair takes two orders, separated by one |");
+      return;
+    }
+    for (int h = 0; h < 2; ++h) {
+      // The half alone at its own columns, so messages point into the line.
+      std::string text(code.size(), ' ');
+      if (halves[h].find_first_not_of(" \t") == std::string_view::npos) text = "LSH 0";  // the pad
+      else text.replace(offsets[h], halves[h].size(), halves[h]);
+      const std::size_t before = program_.statements.size();
+      statement(li, text, include_depth, expansion_depth);
+      const std::size_t added = program_.statements.size() - before;
+      if (added == 0) return;  // reported
+      if (added != 1 || program_.statements.back().kind != Statement::Kind::Order || !program_.statements.back().labels.empty()) {
+        error(li, static_cast<int>(offsets[h]), static_cast<int>(halves[h].size()),
+              ".pair takes orders (a mnemonic, von Neumann's or Stallings' notation), not labels, directives or macros");
+        return;
+      }
+      program_.statements.back().pair_word = h == 0;
+    }
   }
 
   void order_statement(int li, const OrderInfo* order, const HalfPair* pair, int column, int width,

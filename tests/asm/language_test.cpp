@@ -159,6 +159,30 @@ TEST(Halves, ARightOrderLabelKeepsItsHalfInTheImage) {
   EXPECT_EQ(back.image(), a.image());
 }
 
+// .pair writes two orders as one data word: it starts a word, its label names
+// the word (no half), a missing right order is the pad.
+TEST(Data, PairWritesOrdersAsADataWord) {
+  const Assembly a = assemble_text(
+      "        LOAD  x\n"
+      "tmpl:   .pair LOAD x | ADD y\n"
+      "one:    .pair JMP tmpl\n"
+      "        .pair S(y)->Ah- | STOR M(x)\n"
+      "x:      .word 1\n"
+      "y:      .word 2\n");
+  expect_ok(a);
+  EXPECT_EQ(word_at(a, 0), make_word({code(Op::Load), 4}, kPadOrder));
+  EXPECT_EQ(word_at(a, 1), make_word({code(Op::Load), 4}, {code(Op::Add), 5}));
+  EXPECT_EQ(word_at(a, 2), make_word({code(Op::JumpLeft), 1}, kPadOrder));
+  EXPECT_EQ(word_at(a, 3), make_word({code(Op::Sub), 5}, {code(Op::Store), 4}));
+  for (const Symbol& s : a.image().symbols) EXPECT_FALSE(s.right) << s.name;
+  const SymbolInfo* tmpl = const_cast<Program&>(a.program).find("tmpl");
+  ASSERT_NE(tmpl, nullptr);
+  EXPECT_EQ(tmpl->value.half, Half::None);
+  EXPECT_NE(errors_of(".pair\n").find("test.mas:1:1: error: .pair needs an order (.pair LOAD x | ADD y)"), std::string::npos);
+  EXPECT_NE(errors_of(".pair LOAD 1 | ADD 2 | SUB 3\n").find("error: .pair takes two orders, separated by one |"), std::string::npos);
+  EXPECT_NE(errors_of(".pair .word 3\n").find("error: .pair takes orders"), std::string::npos);
+}
+
 TEST(Halves, LeftForcesANewWordWithThePadOrder) {
   const Assembly a = assemble_text("LOAD 1\n.left\nx: ADD 2\n");
   expect_ok(a);
