@@ -65,6 +65,9 @@ class Reader {
   }
 
   void finish() {
+    for (const Condition& c : conditions_)
+      error(c.line, first_non_blank(line(c.line).text), 3, ".if without .endif");
+    conditions_.clear();
     if (defining_) {
       const LogicalLine& l = program_.lines[static_cast<size_t>(macro_.line)];
       report_.error(l, first_non_blank(l.text), 6, fmt::format("macro {} has no .endm", macro_.name));
@@ -141,10 +144,97 @@ class Reader {
         collect_macro_line(li, code);
         return;
       }
+      if (conditional(li, code)) return;
       statement(li, code, include_depth, expansion_depth);
     } catch (const SyntaxError& e) {
       error(li, e.column, e.width, e.message);
     }
+  }
+
+  // Conditional assembly: `.if EXPR`, `.else`, `.endif`, nested. EXPR is
+  // worked out as its line is read, from numbers and the .equ names defined
+  // above it (labels are placed later); not zero assembles what follows. In a
+  // macro's body it is worked out at each expansion, with the arguments in.
+  // True: the line was the reader's (a directive, or a line not assembled).
+  struct Condition {
+    int line;
+    bool outer;     // the enclosing branch is assembled
+    bool was_true;  // the .if's value
+    bool taking;    // this branch is assembled
+    bool seen_else;
+  };
+  std::vector<Condition> conditions_;
+  bool taking() const { return conditions_.empty() || conditions_.back().taking; }
+
+  // The names of an .if: .equ names whose values need nothing read later.
+  class ReadTimeNames : public NameResolver {
+   public:
+    explicit ReadTimeNames(Program& p) : program_(p) {}
+    Lookup resolve(const std::string& name, const Expr&, Value& out) override {
+      SymbolInfo* s = program_.find(name);
+      if (s == nullptr) return Lookup::Undefined;
+      if (s->kind != SymbolInfo::Kind::Equ || depth_ > 64) return Lookup::NotYet;
+      ++depth_;
+      const EvalResult r = evaluate(*program_.statements[static_cast<size_t>(s->statement)].args[0].expr, *this, {});
+      --depth_;
+      if (r.status != EvalStatus::Ok) return r.status == EvalStatus::NotYet ? Lookup::NotYet : Lookup::Failed;
+      out = r.value;
+      return Lookup::Found;
+    }
+
+   private:
+    Program& program_;
+    int depth_ = 0;
+  };
+
+  bool conditional(int li, std::string_view code) {
+    const int start = first_non_blank(code);
+    std::string_view rest = code.substr(static_cast<size_t>(start));
+    while (!rest.empty() && blank(rest.back())) rest.remove_suffix(1);
+    size_t w = 0;
+    while (w < rest.size() && !blank(rest[w])) ++w;
+    const std::string_view word = rest.substr(0, w);
+    if (word == ".if") {
+      Condition c{li, taking(), false, false, false};
+      if (c.outer) {
+        const int args_column = start + static_cast<int>(w);
+        const std::vector<Token> tokens = lex(rest.substr(w), args_column);
+        size_t pos = 0;
+        if (tokens[0].kind == Tok::End) throw SyntaxError{args_column, 1, ".if needs a value (.if NAME, .if N - 2)"};
+        ExpressionParser parser(tokens, pos);
+        const ExprPtr e = parser.expression();
+        if (tokens[pos].kind != Tok::End)
+          throw SyntaxError{tokens[pos].column, tokens[pos].width, fmt::format("unexpected {} after the value of .if", show(tokens[pos]))};
+        ReadTimeNames names(program_);
+        const EvalResult r = evaluate(*e, names, {});
+        if (r.status == EvalStatus::NotYet)
+          throw SyntaxError{e->column, e->width,
+                            fmt::format(".if needs a value known where it is read ('{}' is a label, or defined below; "
+                                        "expected numbers and .equ names defined above)", r.pending_name)};
+        if (r.status == EvalStatus::Error) {
+          if (r.error) throw SyntaxError{r.error->column, r.error->width, r.error->message};
+          return true;
+        }
+        c.was_true = r.value.number != 0;
+        c.taking = c.was_true;
+      }
+      conditions_.push_back(c);
+      return true;
+    }
+    if (word == ".else" || word == ".endif") {
+      if (rest.size() > w) throw SyntaxError{start + static_cast<int>(w) + 1, static_cast<int>(rest.size() - w), fmt::format("unexpected text after {}", word)};
+      if (conditions_.empty()) throw SyntaxError{start, static_cast<int>(w), fmt::format("{} without .if", word)};
+      Condition& c = conditions_.back();
+      if (word == ".endif") {
+        conditions_.pop_back();
+        return true;
+      }
+      if (c.seen_else) throw SyntaxError{start, static_cast<int>(w), fmt::format(".else twice (the first for the .if at {})", where(c.line, 0))};
+      c.seen_else = true;
+      c.taking = c.outer && !c.was_true;
+      return true;
+    }
+    return !taking();  // a line of a branch not taken: read, not assembled
   }
 
   void collect_macro_line(int li, std::string_view code) {

@@ -9,6 +9,7 @@ add_library(maniac_console STATIC
   monitor_parse.cpp
   monitor_points.cpp
   monitor_readline.cpp
+  raster.cpp
   run_watch.cpp
 )
 target_link_libraries(maniac_console PUBLIC maniac_emulator CLI11::CLI11 ${READLINE_LIBRARY})

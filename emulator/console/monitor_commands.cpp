@@ -10,6 +10,7 @@
 #include "emulator/atomic_file.hpp"
 #include "emulator/charset.hpp"
 #include "emulator/console/monitor.hpp"
+#include "emulator/console/raster.hpp"
 #include "emulator/input_limits.hpp"
 #include "emulator/state.hpp"
 #include "emulator/text_lines.hpp"
@@ -95,13 +96,15 @@ const std::vector<Monitor::Command>& Monitor::commands() {
        "location and half, order, address, A and R before it, the clock in microseconds before it.\n"
        "  trace run.trace\n  trace loop.trace loop..loop+7\n  trace off\n",
        &Monitor::cmd_trace},
-      {"show", "", "show clock|registers|breakdown|readaround [N]|drum|printer|stop|symbols|profile|points|version|devices",
+      {"show", "", "show clock|registers|breakdown|readaround [N]|raster [BIT]|drum|printer|stop|symbols|profile|points|version|devices",
        "show the machine's clock, time breakdown, read-around report, drum, printer, ...",
        "  show clock        machine time and orders executed\n"
        "  show breakdown    time by order class and by program section (symbols sec_NAME)\n"
        "  show readaround   the worst-disturbed spots (needs `set readaround count`)\n"
        "  show drum         which drum word is under the heads now\n"
        "  show printer      what the printer has printed\n  show stop         why the machine last stopped\n"
+       "  show raster       the 32 x 32 spots of a Williams tube: read-around records as shades\n"
+       "  show raster 39    tube 39's bits (the low bit of every word)\n"
        "  show version      this program's version\n  show devices      the memory, drum, tape and printer\n",
        &Monitor::cmd_show},
       {"registers", "regs", "registers", "A, R, control, clock and the overflow flag on one screen", "  registers\n",
@@ -175,7 +178,7 @@ std::vector<std::string> Monitor::keywords(std::string_view command) {
   if (n == "help") return command_names();
   if (n == "load") return {"image", "tape", "drum", "state"};
   if (n == "save") return {"state", "drum", "printer", "image"};
-  if (n == "show") return {"clock", "registers", "breakdown", "readaround", "drum", "printer", "stop", "symbols", "profile", "points", "version", "devices"};
+  if (n == "show") return {"clock", "registers", "breakdown", "readaround", "drum", "printer", "stop", "symbols", "profile", "points", "version", "devices", "raster"};
   if (n == "set") return {"readaround", "overflow-stop", "profile", "echo", "throttle", "off", "count", "warn", "stop", "inject", "on"};
   if (n == "break") return {"code", "count", "do"};
   if (n == "watch") return {"read", "write", "access"};
@@ -766,6 +769,11 @@ void Monitor::cmd_show(Args& a) {
   } else if (same_word(what, "clock")) {
     a.expect_end();
     print(fmt::format("clock: {} ns = {}; {} orders executed\n", m.clock, format_time(m.clock), m.orders));
+  } else if (same_word(what, "raster")) {
+    std::optional<unsigned> bit;
+    if (!a.done()) bit = static_cast<unsigned>(a.count("a tube: a machine bit 0-39 (0 the sign)", 0, 39));
+    a.expect_end();
+    print(draw_raster(m, bit));
   } else if (same_word(what, "version")) {
     a.expect_end();
     print(fmt::format("maniac {}: an emulator of the IAS-family machine MANIAC I, profile {}\n", version_, m.profile().name));

@@ -183,6 +183,44 @@ TEST(Data, PairWritesOrdersAsADataWord) {
   EXPECT_NE(errors_of(".pair .word 3\n").find("error: .pair takes orders"), std::string::npos);
 }
 
+TEST(Conditionals, IfElseEndifByValuesKnownWhereRead) {
+  const Assembly a = assemble_text(
+      ".equ DEBUG, 1\n"
+      ".equ N, DEBUG + 2\n"
+      ".if N - 3\n"
+      "        LOAD  1\n"
+      ".else\n"
+      "        ADD   2\n"
+      ".endif\n"
+      ".if DEBUG\n"
+      "  .if 0\n"
+      "        SUB   3\n"
+      "  .else\n"
+      "        STOR  4\n"
+      "  .endif\n"
+      ".endif\n"
+      ".macro TWICE flag\n"
+      ".if flag\n"
+      "        ADD   5\n"
+      ".endif\n"
+      "        ADD   6\n"
+      ".endm\n"
+      "        TWICE 0\n"
+      "        TWICE 1\n");
+  expect_ok(a);
+  EXPECT_EQ(word_at(a, 0), make_word({code(Op::Add), 2}, {code(Op::Store), 4}));
+  EXPECT_EQ(word_at(a, 1), make_word({code(Op::Add), 6}, {code(Op::Add), 5}));
+  EXPECT_EQ(left(a, 2).code, code(Op::Add));
+  EXPECT_EQ(left(a, 2).address, 6);
+  EXPECT_NE(errors_of(".endif\n").find("test.mas:1:1: error: .endif without .if"), std::string::npos);
+  EXPECT_NE(errors_of(".if 1\nHALT\n").find("test.mas:1:1: error: .if without .endif"), std::string::npos);
+  EXPECT_NE(errors_of(".if 1\n.else\n.else\n.endif\n").find("test.mas:3:1: error: .else twice"), std::string::npos);
+  EXPECT_NE(errors_of(".if x\n.endif\nx: .word 1\n").find("test.mas:1:5: error: .if needs a value known where it is read ('x' is a label"),
+            std::string::npos)
+      << errors_of(".if x\n.endif\nx: .word 1\n");
+  EXPECT_NE(errors_of(".if nope\n.endif\n").find("undefined symbol 'nope'"), std::string::npos) << errors_of(".if nope\n.endif\n");
+}
+
 TEST(Halves, LeftForcesANewWordWithThePadOrder) {
   const Assembly a = assemble_text("LOAD 1\n.left\nx: ADD 2\n");
   expect_ok(a);

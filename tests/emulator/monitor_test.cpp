@@ -2,6 +2,7 @@
 // (break, step, examine, deposit, watch, history, save/restore), the script
 // files in monitor/, and the parser's answers to bad commands.
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -188,7 +189,7 @@ TEST_F(MonitorTest, BadCommandsGetOneLineSayingWhatWasExpected) {
                                  "time-limit, ...), got \"stopped\"; usage: assert WHAT OP VALUE\n"},
       {"echo \"open", "error: unterminated string (expected a closing \")\n"},
       {"show everything", "error: show: cannot show \"everything\"; usage: show "
-                          "clock|registers|breakdown|readaround [N]|drum|printer|stop|symbols|profile|points|version|devices\n"},
+                          "clock|registers|breakdown|readaround [N]|raster [BIT]|drum|printer|stop|symbols|profile|points|version|devices\n"},
       {"set readaround sometimes", "error: set: expected a read-around policy (off, count, warn, stop or inject), got "
                                    "\"sometimes\"; usage: set readaround POLICY [RATE [SEED]] | set overflow-stop on|off "
                                    "| set profile NAME | set echo on|off | set throttle RATE|1953|off\n"},
@@ -340,6 +341,27 @@ TEST_F(MonitorTest, SimhDoFilesShowAndThrottle) {
   ok("run 300");
   EXPECT_EQ(mon_.machine().orders, 300u);
   EXPECT_GE(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(145));
+}
+
+// show raster: a tube's 32 x 32 spots, its bits or the read-around record.
+TEST_F(MonitorTest, ShowRasterDrawsATubesSpots) {
+  ok("load " + kDir + "/sum.img");
+  // Tube 39 holds the low bit of every word: lit at the words whose value is odd.
+  unsigned odd = 0;
+  for (Word w : mon_.machine().memory) odd += (bits(w) & 1) != 0;
+  const std::string tube = ok("show raster 39");
+  EXPECT_NE(tube.find(fmt::format("{} of 1024 spots lit", odd)), std::string::npos) << tube;
+  EXPECT_EQ(std::count(tube.begin(), tube.end(), '\n'), 1 + 1 + 32);
+  EXPECT_NE(tube.find("\n0040 |"), std::string::npos) << tube;  // row 1 starts at word 0040
+  const std::string row2 = tube.substr(tube.find("\n0100 |") + 7, 4);  // words 0100-0103: 5, 0, 1, 3
+  EXPECT_EQ(row2, "#.##") << tube;
+  EXPECT_NE(ok("show raster").find("read-around accounting is off"), std::string::npos);
+  ok("set readaround count");
+  ok("run");
+  const std::string ra = ok("show raster");
+  EXPECT_NE(ra.find("X failed (0 spots)"), std::string::npos) << ra;
+  EXPECT_EQ(std::count(ra.begin(), ra.end(), '|'), 64);
+  EXPECT_NE(bad("show raster 40").find("a machine bit 0-39"), std::string::npos);
 }
 
 TEST_F(MonitorTest, LimitsTraceAndReports) {
