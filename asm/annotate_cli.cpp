@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "asm/annotate.hpp"

@@ -172,8 +172,8 @@ class Reader {
     explicit ReadTimeNames(Program& p) : program_(p) {}
     Lookup resolve(const std::string& name, const Expr&, Value& out) override {
       SymbolInfo* s = program_.find(name);
-      if (s == nullptr) return Lookup::Undefined;
-      if (s->kind != SymbolInfo::Kind::Equ || depth_ > 64) return Lookup::NotYet;
+      // Not defined yet (perhaps below), or a label: neither has a value while the lines are read.
+      if (s == nullptr || s->kind != SymbolInfo::Kind::Equ || depth_ > 64) return Lookup::NotYet;
       ++depth_;
       const EvalResult r = evaluate(*program_.statements[static_cast<size_t>(s->statement)].args[0].expr, *this, {});
       --depth_;
@@ -196,6 +196,8 @@ class Reader {
     const std::string_view word = rest.substr(0, w);
     if (word == ".if") {
       Condition c{li, taking(), false, false, false};
+      // A bad .if still opens its block (not taken), so its .endif is not a second error.
+      conditions_.push_back(c);
       if (c.outer) {
         const int args_column = start + static_cast<int>(w);
         const std::vector<Token> tokens = lex(rest.substr(w), args_column);
@@ -209,26 +211,25 @@ class Reader {
         const EvalResult r = evaluate(*e, names, {});
         if (r.status == EvalStatus::NotYet)
           throw SyntaxError{e->column, e->width,
-                            fmt::format(".if needs a value known where it is read ('{}' is a label, or defined below; "
-                                        "expected numbers and .equ names defined above)", r.pending_name)};
+                            fmt::format(".if needs a value known where it is read ('{}' is not an .equ defined above: "
+                                        "expected numbers and .equ names defined above, not labels)", r.pending_name)};
         if (r.status == EvalStatus::Error) {
           if (r.error) throw SyntaxError{r.error->column, r.error->width, r.error->message};
           return true;
         }
-        c.was_true = r.value.number != 0;
-        c.taking = c.was_true;
+        conditions_.back().was_true = r.value.number != 0;
+        conditions_.back().taking = r.value.number != 0;
       }
-      conditions_.push_back(c);
       return true;
     }
     if (word == ".else" || word == ".endif") {
-      if (rest.size() > w) throw SyntaxError{start + static_cast<int>(w) + 1, static_cast<int>(rest.size() - w), fmt::format("unexpected text after {}", word)};
       if (conditions_.empty()) throw SyntaxError{start, static_cast<int>(w), fmt::format("{} without .if", word)};
       Condition& c = conditions_.back();
-      if (word == ".endif") {
-        conditions_.pop_back();
-        return true;
-      }
+      if (word == ".endif") conditions_.pop_back();
+      const size_t text = rest.find_first_not_of(" \t", w);
+      if (text != std::string_view::npos)
+        throw SyntaxError{start + static_cast<int>(text), static_cast<int>(rest.size() - text), fmt::format("unexpected text after {}", word)};
+      if (word == ".endif") return true;
       if (c.seen_else) throw SyntaxError{start, static_cast<int>(w), fmt::format(".else twice (the first for the .if at {})", where(c.line, 0))};
       c.seen_else = true;
       c.taking = c.outer && !c.was_true;

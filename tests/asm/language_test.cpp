@@ -215,10 +215,11 @@ TEST(Conditionals, IfElseEndifByValuesKnownWhereRead) {
   EXPECT_NE(errors_of(".endif\n").find("test.mas:1:1: error: .endif without .if"), std::string::npos);
   EXPECT_NE(errors_of(".if 1\nHALT\n").find("test.mas:1:1: error: .if without .endif"), std::string::npos);
   EXPECT_NE(errors_of(".if 1\n.else\n.else\n.endif\n").find("test.mas:3:1: error: .else twice"), std::string::npos);
-  EXPECT_NE(errors_of(".if x\n.endif\nx: .word 1\n").find("test.mas:1:5: error: .if needs a value known where it is read ('x' is a label"),
-            std::string::npos)
-      << errors_of(".if x\n.endif\nx: .word 1\n");
-  EXPECT_NE(errors_of(".if nope\n.endif\n").find("undefined symbol 'nope'"), std::string::npos) << errors_of(".if nope\n.endif\n");
+  for (const char* text : {"x: .word 1\n.if x\n.endif\n", ".if x\n.endif\nx: .word 1\n", ".equ y, x\nx: .word 1\n.if y\n.endif\n"})
+    EXPECT_NE(errors_of(text).find("is not an .equ defined above: expected numbers and .equ names defined above, not labels)"),
+              std::string::npos)
+        << errors_of(text);
+  EXPECT_EQ(errors_of(".if 1\n.endif junk\n"), "test.mas:2:8: error: unexpected text after .endif\n.endif junk\n       ^~~~\n1 error\n");
 }
 
 TEST(Halves, LeftForcesANewWordWithThePadOrder) {

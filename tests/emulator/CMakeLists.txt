@@ -66,6 +66,9 @@ maniac_cli_test(bad_option 2 "--read-around: expected off, count, warn, stop or 
 maniac_cli_test(show_profile 0 "time.multiply +645 derived" run --show-profile --profile ias)
 maniac_cli_test(unknown_profile 1 "no such profile \\(expected one of: ias, maniac" run ${cli}/sum.img --profile ibm704)
 maniac_cli_test(saves_state 0 "stopped: halt" run ${cli}/sum.img --save-state saved.state --printer-out printed.txt)
+# --per-pass: a location (the image has no symbols) passed once; a name that is not a symbol is a usage error.
+maniac_cli_test(per_pass 0 "passes through 0001R \\(0001 R\\): 1 .*set-up +3 .*after the last +3 " run ${cli}/sum.img --per-pass 0001R)
+maniac_cli_test(per_pass_bad_label 2 "--per-pass: expected a label or a location \\(0012, 0012R\\), got unknown symbol \"nosuch\"" run ${cli}/sum.img --per-pass nosuch)
 # Output files that cannot be written: a clear message, exit 1, no file and no temporary file left.
 maniac_cli_test(output_folder_missing 1 "maniac: cannot write no/such/run.state: the folder no/such does not exist" run ${cli}/sum.img --save-state no/such/run.state)
 maniac_cli_test(output_under_a_file 1 "maniac: cannot write .*/sum.img/printed.txt: .*/sum.img is not a folder" run ${cli}/sum.img --printer-out ${cli}/sum.img/printed.txt)
