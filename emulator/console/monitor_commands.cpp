@@ -7,13 +7,13 @@
 #include <ostream>
 #include <sstream>
 
-#include "emulator/atomic_file.hpp"
+#include "emulator/files/atomic_file.hpp"
 #include "emulator/charset.hpp"
 #include "emulator/console/monitor.hpp"
 #include "emulator/console/raster.hpp"
 #include "emulator/input_limits.hpp"
 #include "emulator/state.hpp"
-#include "emulator/text_lines.hpp"
+#include "emulator/files/text_lines.hpp"
 #include "emulator/trace.hpp"
 
 namespace maniac::monitor {
