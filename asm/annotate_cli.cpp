@@ -14,7 +14,7 @@
 #include "emulator/devices.hpp"
 #include "emulator/drum.hpp"
 #include "emulator/image.hpp"
-#include "emulator/outputs.hpp"
+#include "emulator/files/outputs.hpp"
 #include "emulator/run_report.hpp"
 #include "emulator/state.hpp"
 

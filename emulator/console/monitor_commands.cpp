@@ -11,7 +11,7 @@
 #include "emulator/charset.hpp"
 #include "emulator/console/monitor.hpp"
 #include "emulator/console/raster.hpp"
-#include "emulator/input_limits.hpp"
+#include "emulator/files/input_limits.hpp"
 #include "emulator/state.hpp"
 #include "emulator/files/text_lines.hpp"
 #include "emulator/trace.hpp"
