@@ -231,7 +231,7 @@ class Encoder {
         break;
     }
     // An explicit left/right order must agree with a target that has a half.
-    if (s.pair == nullptr && v.half != Half::None) {
+    if (s.pair == nullptr && !s.half_named && v.half != Half::None) {
       const Op op = info->op;
       const bool left_order = op == Op::JumpLeft || op == Op::JumpPlusLeft || op == Op::StoreAddrLeft;
       const bool right_order = op == Op::JumpRight || op == Op::JumpPlusRight || op == Op::StoreAddrRight;
@@ -267,7 +267,7 @@ class Encoder {
     for (const SymbolInfo& s : program_.symbols) {
       if (s.kind != SymbolInfo::Kind::Label || !s.placed || s.section != Section::Memory || s.name[0] == '@') continue;
       if (s.value.number < 0 || s.value.number > kMemoryWords) continue;
-      image.symbols.push_back({s.name, static_cast<std::uint32_t>(s.value.number)});
+      image.symbols.push_back({s.name, static_cast<std::uint32_t>(s.value.number), s.value.half == Half::Right});
     }
     // Sorted by value, then name: the order the disassembler writes them back in.
     std::sort(image.symbols.begin(), image.symbols.end(), [](const Symbol& a, const Symbol& b) {

@@ -67,6 +67,9 @@ class Reader {
   }
 
   void finish() {
+    for (const Condition& c : conditions_)
+      error(c.line, first_non_blank(line(c.line).text), 3, ".if without .endif");
+    conditions_.clear();
     if (defining_) {
       const LogicalLine& l = program_.lines[static_cast<size_t>(macro_.line)];
       report_.error(l, first_non_blank(l.text), 6, fmt::format("macro {} has no .endm", macro_.name));
@@ -143,10 +146,98 @@ class Reader {
         collect_macro_line(li, code);
         return;
       }
+      if (conditional(li, code)) return;
       statement(li, code, include_depth, expansion_depth);
     } catch (const SyntaxError& e) {
       error(li, e.column, e.width, e.message);
     }
+  }
+
+  // Conditional assembly: `.if EXPR`, `.else`, `.endif`, nested. EXPR is
+  // worked out as its line is read, from numbers and the .equ names defined
+  // above it (labels are placed later); not zero assembles what follows. In a
+  // macro's body it is worked out at each expansion, with the arguments in.
+  // True: the line was the reader's (a directive, or a line not assembled).
+  struct Condition {
+    int line;
+    bool outer;     // the enclosing branch is assembled
+    bool was_true;  // the .if's value
+    bool taking;    // this branch is assembled
+    bool seen_else;
+  };
+  std::vector<Condition> conditions_;
+  bool taking() const { return conditions_.empty() || conditions_.back().taking; }
+
+  // The names of an .if: .equ names whose values need nothing read later.
+  class ReadTimeNames : public NameResolver {
+   public:
+    explicit ReadTimeNames(Program& p) : program_(p) {}
+    Lookup resolve(const std::string& name, const Expr&, Value& out) override {
+      SymbolInfo* s = program_.find(name);
+      // Not defined yet (perhaps below), or a label: neither has a value while the lines are read.
+      if (s == nullptr || s->kind != SymbolInfo::Kind::Equ || depth_ > 64) return Lookup::NotYet;
+      ++depth_;
+      const EvalResult r = evaluate(*program_.statements[static_cast<size_t>(s->statement)].args[0].expr, *this, {});
+      --depth_;
+      if (r.status != EvalStatus::Ok) return r.status == EvalStatus::NotYet ? Lookup::NotYet : Lookup::Failed;
+      out = r.value;
+      return Lookup::Found;
+    }
+
+   private:
+    Program& program_;
+    int depth_ = 0;
+  };
+
+  bool conditional(int li, std::string_view code) {
+    const int start = first_non_blank(code);
+    std::string_view rest = code.substr(static_cast<size_t>(start));
+    while (!rest.empty() && blank(rest.back())) rest.remove_suffix(1);
+    size_t w = 0;
+    while (w < rest.size() && !blank(rest[w])) ++w;
+    const std::string_view word = rest.substr(0, w);
+    if (word == ".if") {
+      Condition c{li, taking(), false, false, false};
+      // A bad .if still opens its block (not taken), so its .endif is not a second error.
+      conditions_.push_back(c);
+      if (c.outer) {
+        const int args_column = start + static_cast<int>(w);
+        const std::vector<Token> tokens = lex(rest.substr(w), args_column);
+        size_t pos = 0;
+        if (tokens[0].kind == Tok::End) throw SyntaxError{args_column, 1, ".if needs a value (.if NAME, .if N - 2)"};
+        ExpressionParser parser(tokens, pos);
+        const ExprPtr e = parser.expression();
+        if (tokens[pos].kind != Tok::End)
+          throw SyntaxError{tokens[pos].column, tokens[pos].width, fmt::format("unexpected {} after the value of .if", show(tokens[pos]))};
+        ReadTimeNames names(program_);
+        const EvalResult r = evaluate(*e, names, {});
+        if (r.status == EvalStatus::NotYet)
+          throw SyntaxError{e->column, e->width,
+                            fmt::format(".if needs a value known where it is read ('{}' is not an .equ defined above: "
+                                        "expected numbers and .equ names defined above, not labels)", r.pending_name)};
+        if (r.status == EvalStatus::Error) {
+          if (r.error) throw SyntaxError{r.error->column, r.error->width, r.error->message};
+          return true;
+        }
+        conditions_.back().was_true = r.value.number != 0;
+        conditions_.back().taking = r.value.number != 0;
+      }
+      return true;
+    }
+    if (word == ".else" || word == ".endif") {
+      if (conditions_.empty()) throw SyntaxError{start, static_cast<int>(w), fmt::format("{} without .if", word)};
+      Condition& c = conditions_.back();
+      if (word == ".endif") conditions_.pop_back();
+      const size_t text = rest.find_first_not_of(" \t", w);
+      if (text != std::string_view::npos)
+        throw SyntaxError{start + static_cast<int>(text), static_cast<int>(rest.size() - text), fmt::format("unexpected text after {}", word)};
+      if (word == ".endif") return true;
+      if (c.seen_else) throw SyntaxError{start, static_cast<int>(w), fmt::format(".else twice (the first for the .if at {})", where(c.line, 0))};
+      c.seen_else = true;
+      c.taking = c.outer && !c.was_true;
+      return true;
+    }
+    return !taking();  // a line of a branch not taken: read, not assembled
   }
 
   void collect_macro_line(int li, std::string_view code) {
@@ -266,6 +357,11 @@ class Reader {
         error(li, column, 5, ".endm without .macro");
         return;
       }
+      if (name == ".pair") {
+        labels_only();
+        order_pair(li, code, column, args, args_column, include_depth, expansion_depth);
+        return;
+      }
       for (const Directive& d : kDirectives) {
         if (d.name != name) continue;
         if (d.kind == Statement::Kind::Equ) no_labels_here(".equ");
@@ -274,6 +370,14 @@ class Reader {
         return;
       }
       error(li, column, static_cast<int>(n), fmt::format("unknown directive '{}'", name));
+      return;
+    }
+    // Stallings' notation first: LOAD M(x) begins with a mnemonic but is not one.
+    if (const NotationMatch st = match_stallings(rest); st.order != nullptr) {
+      const std::string_view operand = st.has_operand ? rest.substr(st.operand_begin, st.operand_end - st.operand_begin) : std::string_view();
+      order_statement(li, st.order, nullptr, column, static_cast<int>(rest.size()), operand,
+                      column + static_cast<int>(st.has_operand ? st.operand_begin : rest.size()), std::move(found), true,
+                      st.order->stallings.find(':') != std::string_view::npos);
       return;
     }
     // A mnemonic, a half pair or a macro name, ended by a blank or the line's end.
@@ -322,11 +426,47 @@ class Reader {
                         rest));
   }
 
+  // `.pair ORDER [| ORDER]`: two orders as one data word: it starts a word
+  // and its labels name the word, with no half (a template a program copies
+  // into its code). Each half is read as an order line is; a missing right
+  // half is the pad order.
+  void order_pair(int li, std::string_view code, int column, std::string_view args, int args_column, int include_depth,
+                  int expansion_depth) {
+    const size_t bar = args.find('|');
+    const std::string_view halves[2] = {args.substr(0, bar), bar == std::string_view::npos ? std::string_view() : args.substr(bar + 1)};
+    const size_t offsets[2] = {static_cast<size_t>(args_column), static_cast<size_t>(args_column) + bar + 1};
+    if (halves[0].find_first_not_of(" \t") == std::string_view::npos) {
+      error(li, column, 5, ".pair needs an order (.pair LOAD x | ADD y)");
+      return;
+    }
+    if (bar != std::string_view::npos && halves[1].find('|') != std::string_view::npos) {
+      error(li, args_column + static_cast<int>(bar + 1 + halves[1].find('|')), 1, ".pair takes two orders, separated by one |");
+      return;
+    }
+    for (int h = 0; h < 2; ++h) {
+      // The half alone at its own columns, so messages point into the line.
+      std::string text(code.size(), ' ');
+      if (halves[h].find_first_not_of(" \t") == std::string_view::npos) text = "LSH 0";  // the pad
+      else text.replace(offsets[h], halves[h].size(), halves[h]);
+      const std::size_t before = program_.statements.size();
+      statement(li, text, include_depth, expansion_depth);
+      const std::size_t added = program_.statements.size() - before;
+      if (added == 0) return;  // reported
+      if (added != 1 || program_.statements.back().kind != Statement::Kind::Order || !program_.statements.back().labels.empty()) {
+        error(li, static_cast<int>(offsets[h]), static_cast<int>(halves[h].size()),
+              ".pair takes orders (a mnemonic, von Neumann's or Stallings' notation), not labels, directives or macros");
+        return;
+      }
+      program_.statements.back().pair_word = h == 0;
+    }
+  }
+
   void order_statement(int li, const OrderInfo* order, const HalfPair* pair, int column, int width,
                        std::string_view operand, int operand_column, std::vector<LabelDef> found,
-                       bool by_notation = false) {
+                       bool by_notation = false, bool half_named = false) {
     Statement s;
     s.kind = Statement::Kind::Order;
+    s.half_named = half_named;
     s.line = li;
     s.order = order;
     s.pair = pair;

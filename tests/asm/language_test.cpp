@@ -47,6 +47,33 @@ TEST(Orders, EveryMnemonicAndNotationAssemblesToItsCode) {
   }
 }
 
+// Stallings' (IASSim's) notation, the order table's third column, assembles
+// to the same code as the mnemonic; LOADM (x) stays the mnemonic LOADM.
+TEST(Orders, EveryStallingsFormAssemblesToItsCode) {
+  for (const OrderInfo& o : kOrders) {
+    if (o.stallings.find(' ') == std::string_view::npos) continue;
+    std::string text(o.stallings);
+    if (const size_t x = text.find('x'); x != std::string::npos) text.replace(x, 1, "12");
+    for (const std::string& written : {text, [&] {
+           std::string lower;
+           for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+           return lower;
+         }()}) {
+      const Assembly a = assemble_text(written + "\n");
+      expect_ok(a);
+      EXPECT_EQ(left(a, 0).code, code(o.op)) << written;
+      EXPECT_EQ(left(a, 0).address, o.stallings.find('x') == std::string_view::npos ? 0 : 12) << written;
+    }
+  }
+  const Assembly a = assemble_text("x: LOAD M(x + 1)\nJUMP +M(x, 20:39)\nLOADM (x)\nSTOR M(x,28:39)\n");
+  expect_ok(a);
+  EXPECT_EQ(left(a, 0).code, code(Op::Load));
+  EXPECT_EQ(left(a, 0).address, 1);
+  EXPECT_EQ(right(a, 0).code, code(Op::JumpPlusRight));
+  EXPECT_EQ(left(a, 1).code, code(Op::LoadAbs));
+  EXPECT_EQ(right(a, 1).code, code(Op::StoreAddrRight));
+}
+
 TEST(Orders, MnemonicsIgnoreCaseAndNotationIgnoresSpaces) {
   const Assembly a = assemble_text("load 5\nS( 5 ) -> Ac -\n");
   expect_ok(a);
@@ -114,6 +141,85 @@ TEST(Halves, ExplicitHalfMustAgreeWithTheLabel) {
             "     ^\n"
             "1 error\n");
   expect_ok(assemble_text("LOAD 1\nr: ADD 2\nJMPL r:L\n"));
+}
+
+TEST(Halves, ARightOrderLabelKeepsItsHalfInTheImage) {
+  const Assembly a = assemble_text("top: LOAD n\nptens: ADD n\nHALT\nn: .word 1\n");
+  expect_ok(a);
+  const std::vector<Symbol>& s = a.image().symbols;
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[0], (Symbol{"ptens", 0, true}));
+  EXPECT_EQ(s[1], (Symbol{"top", 0, false}));
+  EXPECT_EQ(s[2], (Symbol{"n", 2, false}));
+  // The disassembler writes the label between the word's two orders, so it comes back on the right one.
+  const std::string text = disassemble(a.image());
+  EXPECT_NE(text.find("; 0000 L\nptens:\n"), std::string::npos) << text;
+  const Assembly back = assemble_text(text);
+  expect_ok(back);
+  EXPECT_EQ(back.image(), a.image());
+}
+
+// .pair writes two orders as one data word: it starts a word, its label names
+// the word (no half), a missing right order is the pad.
+TEST(Data, PairWritesOrdersAsADataWord) {
+  const Assembly a = assemble_text(
+      "        LOAD  x\n"
+      "tmpl:   .pair LOAD x | ADD y\n"
+      "one:    .pair JMP tmpl\n"
+      "        .pair S(y)->Ah- | STOR M(x)\n"
+      "x:      .word 1\n"
+      "y:      .word 2\n");
+  expect_ok(a);
+  EXPECT_EQ(word_at(a, 0), make_word({code(Op::Load), 4}, kPadOrder));
+  EXPECT_EQ(word_at(a, 1), make_word({code(Op::Load), 4}, {code(Op::Add), 5}));
+  EXPECT_EQ(word_at(a, 2), make_word({code(Op::JumpLeft), 1}, kPadOrder));
+  EXPECT_EQ(word_at(a, 3), make_word({code(Op::Sub), 5}, {code(Op::Store), 4}));
+  for (const Symbol& s : a.image().symbols) EXPECT_FALSE(s.right) << s.name;
+  const SymbolInfo* tmpl = const_cast<Program&>(a.program).find("tmpl");
+  ASSERT_NE(tmpl, nullptr);
+  EXPECT_EQ(tmpl->value.half, Half::None);
+  EXPECT_NE(errors_of(".pair\n").find("test.mas:1:1: error: .pair needs an order (.pair LOAD x | ADD y)"), std::string::npos);
+  EXPECT_NE(errors_of(".pair LOAD 1 | ADD 2 | SUB 3\n").find("error: .pair takes two orders, separated by one |"), std::string::npos);
+  EXPECT_NE(errors_of(".pair .word 3\n").find("error: .pair takes orders"), std::string::npos);
+}
+
+TEST(Conditionals, IfElseEndifByValuesKnownWhereRead) {
+  const Assembly a = assemble_text(
+      ".equ DEBUG, 1\n"
+      ".equ N, DEBUG + 2\n"
+      ".if N - 3\n"
+      "        LOAD  1\n"
+      ".else\n"
+      "        ADD   2\n"
+      ".endif\n"
+      ".if DEBUG\n"
+      "  .if 0\n"
+      "        SUB   3\n"
+      "  .else\n"
+      "        STOR  4\n"
+      "  .endif\n"
+      ".endif\n"
+      ".macro TWICE flag\n"
+      ".if flag\n"
+      "        ADD   5\n"
+      ".endif\n"
+      "        ADD   6\n"
+      ".endm\n"
+      "        TWICE 0\n"
+      "        TWICE 1\n");
+  expect_ok(a);
+  EXPECT_EQ(word_at(a, 0), make_word({code(Op::Add), 2}, {code(Op::Store), 4}));
+  EXPECT_EQ(word_at(a, 1), make_word({code(Op::Add), 6}, {code(Op::Add), 5}));
+  EXPECT_EQ(left(a, 2).code, code(Op::Add));
+  EXPECT_EQ(left(a, 2).address, 6);
+  EXPECT_NE(errors_of(".endif\n").find("test.mas:1:1: error: .endif without .if"), std::string::npos);
+  EXPECT_NE(errors_of(".if 1\nHALT\n").find("test.mas:1:1: error: .if without .endif"), std::string::npos);
+  EXPECT_NE(errors_of(".if 1\n.else\n.else\n.endif\n").find("test.mas:3:1: error: .else twice"), std::string::npos);
+  for (const char* text : {"x: .word 1\n.if x\n.endif\n", ".if x\n.endif\nx: .word 1\n", ".equ y, x\nx: .word 1\n.if y\n.endif\n"})
+    EXPECT_NE(errors_of(text).find("is not an .equ defined above: expected numbers and .equ names defined above, not labels)"),
+              std::string::npos)
+        << errors_of(text);
+  EXPECT_EQ(errors_of(".if 1\n.endif junk\n"), "test.mas:2:8: error: unexpected text after .endif\n.endif junk\n       ^~~~\n1 error\n");
 }
 
 TEST(Halves, LeftForcesANewWordWithThePadOrder) {

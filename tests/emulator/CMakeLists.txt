@@ -22,7 +22,7 @@ target_link_libraries(emulator_tests PRIVATE maniac_emulator gmpxx gmp)
 add_executable(make_order_cases make_order_cases.cpp)
 target_link_libraries(make_order_cases PRIVATE maniac_emulator gmpxx gmp)
 
-maniac_test(machine_state_tests state_test.cpp formats_test.cpp profile_test.cpp machine_test.cpp printout_test.cpp)
+maniac_test(machine_state_tests state_test.cpp formats_test.cpp profile_test.cpp machine_test.cpp printout_test.cpp trace_test.cpp)
 target_link_libraries(machine_state_tests PRIVATE maniac_emulator)
 
 # emulator/files/atomic_file with its own fsync, which sees what is flushed and when.
@@ -67,6 +67,9 @@ maniac_cli_test(bad_option 2 "--read-around: expected off, count, warn, stop or 
 maniac_cli_test(show_profile 0 "time.multiply +645 derived" run --show-profile --profile ias)
 maniac_cli_test(unknown_profile 1 "no such profile \\(expected one of: ias, maniac" run ${cli}/sum.img --profile ibm704)
 maniac_cli_test(saves_state 0 "stopped: halt" run ${cli}/sum.img --save-state saved.state --printer-out printed.txt)
+# --per-pass: a location (the image has no symbols) passed once; a name that is not a symbol is a usage error.
+maniac_cli_test(per_pass 0 "passes through 0001R \\(0001 R\\): 1 .*set-up +3 .*after the last +3 " run ${cli}/sum.img --per-pass 0001R)
+maniac_cli_test(per_pass_bad_label 2 "--per-pass: expected a label or a location \\(0012, 0012R\\), got unknown symbol \"nosuch\"" run ${cli}/sum.img --per-pass nosuch)
 # Output files that cannot be written: a clear message, exit 1, no file and no temporary file left.
 maniac_cli_test(output_folder_missing 1 "maniac: cannot write no/such/run.state: the folder no/such does not exist" run ${cli}/sum.img --save-state no/such/run.state)
 maniac_cli_test(output_under_a_file 1 "maniac: cannot write .*/sum.img/printed.txt: .*/sum.img is not a folder" run ${cli}/sum.img --printer-out ${cli}/sum.img/printed.txt)
@@ -77,3 +80,7 @@ maniac_cli_test(output_disk_full 1 "maniac: cannot write /dev/full: No space lef
 # The fast read-around model against the reference on the 1953 programs' own accesses.
 maniac_test(read_around_program_tests read_around_programs_test.cpp stop_cells_programs_test.cpp)
 target_link_libraries(read_around_program_tests PRIVATE maniac_programs maniac_emulator)
+
+# `maniac run`'s watch (emulator/console/run_watch.hpp): --per-pass and the heartbeat.
+maniac_test(run_watch_tests run_watch_test.cpp)
+target_link_libraries(run_watch_tests PRIVATE maniac_console)
