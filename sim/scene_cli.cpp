@@ -31,8 +31,8 @@ void register_scene_command(CLI::App& app) {
   add_set_option(cmd, o->sets);
   cmd->add_flag("--reference", o->reference, "Print the reference of every scene key (docs/scenes.md is this text)");
   cmd->add_flag("--list", o->list, "Print the built-in scenes' names");
-  cmd->footer("Examples: maniac scene --reference > docs/scenes.md\n"
-              "          maniac scene --scene problem1 --set dt=0.03125 --set walls.bottom=open");
+  cmd->footer("Example: maniac scene --reference > docs/scenes.md\n"
+              "Example: maniac scene --scene problem1 --set dt=0.03125 --set walls.bottom=open");
   cmd->callback([o] {
     guarded("scene", [&] {
       if (o->reference + o->list + !o->scene.empty() != 1)

@@ -55,7 +55,6 @@ void add_examples(CLI::App& app, const std::string& path = "") {
       {"monitor", "maniac monitor neighbour.img --tape problem1.tape"},
       {"native", "maniac native --scene problem1 --cycles 36 --csv problem1.csv"},
       {"precision", "maniac precision --scene problem1 --cycles 36"},
-      {"scene", "maniac scene --scene problem1 --set walls.bottom=open   (every value a run will use)"},
       {"reproduce", "maniac reproduce --out out --cycles 100   (then open out/report.html)"},
       {"bench", "maniac bench robustness --quick"},
       {"bench skip", "maniac bench skip --rounds 3"},
