@@ -69,8 +69,10 @@ TEST(RunWatch, StretchesOfAnyLengthCountEveryPassOnce) {
 }
 
 TEST(RunWatch, HeartbeatsChangeNothingInTheRun) {
-  // Enough orders for many beats a millisecond apart on any host.
-  constexpr std::int64_t k = 20'000'000;
+  // Enough passes for many beats a millisecond apart on any host: each pass is
+  // a stop at the label and a resume (about 3 us in Release; 20 million of
+  // them took 54 s, and 550 s under the sanitizers).
+  constexpr std::int64_t k = 300'000;
   auto plain = countdown(k);
   ASSERT_EQ(run_all(*plain, 0).reason, StopReason::Halt);
   auto m = countdown(k);
