@@ -159,57 +159,70 @@ void Monitor::load_file(const std::string& path, std::string kind) {
 }
 
 Stop Monitor::go(const GoLimit& limit, bool show_each, bool check_first) {
-  constexpr auto kNoOrderLimit = std::numeric_limits<std::uint64_t>::max();
-  constexpr auto kNoTimeLimit = std::numeric_limits<Nanoseconds>::max();
-  const std::uint64_t order_target = limit.orders ? m_->orders + limit.orders : kNoOrderLimit;
-  const Nanoseconds time_target = limit.time ? m_->clock + limit.time : kNoTimeLimit;
+  // The limits count what this run has executed, not the machine's totals: a
+  // breakpoint's `reset; continue` sets those back to 0 and would otherwise
+  // never reach its limit.
+  std::uint64_t orders_left = limit.orders ? limit.orders : std::numeric_limits<std::uint64_t>::max();
+  Nanoseconds time_left = limit.time ? limit.time : std::numeric_limits<Nanoseconds>::max();
+  const bool order_limited = limit.orders != 0 || order_budget_;
+  if (order_budget_) orders_left = std::min(orders_left, *order_budget_);
   const auto wall_start = std::chrono::steady_clock::now();
-  const Nanoseconds clock_start = m_->clock;
-  const std::uint64_t orders_start = m_->orders;
+  Nanoseconds clock_spent = 0;
+  std::uint64_t orders_spent = 0;
   m_->interrupt = false;
   InterruptScope scope(m_.get(), interactive_);
   bool past_break = !check_first;  // the order at control runs even where a breakpoint is set
   for (;;) {
     Machine& m = *m_;
+    const std::uint64_t orders_before = m.orders;
+    const Nanoseconds clock_before = m.clock;
+    // What this pass ran, taken off the limits and the session's budget.
+    const auto spend = [&] {
+      const std::uint64_t ran = m.orders - orders_before;
+      orders_left -= ran;
+      orders_spent += ran;
+      time_left -= m.clock - clock_before;
+      clock_spent += m.clock - clock_before;
+      if (order_budget_) *order_budget_ -= ran;
+    };
     Stop s;
-    if (m.orders >= order_target) {
+    if (orders_left == 0) {
       s = {StopReason::OrderLimit, m.control, {}};
-    } else if (m.clock >= time_target) {
+    } else if (time_left <= 0) {
       s = {StopReason::TimeLimit, m.control, {}};
     } else if (!past_break && m.instruments.breakpoints.test(m.control)) {
       s = {StopReason::Breakpoint, m.control, {}};  // the machine's run goes past one at control
     } else if (show_each) {
-      {
-        const std::uint32_t at = m.control;
-        const std::uint32_t order = at < kSlots ? join_order(m.order_to_run(at)) : 0;  // the order buffer's, after a self-store
-        const std::uint64_t before = m.orders;
-        s = m.step(1);
-        if (m.orders != before)
-          print(fmt::format("{}  {:<11}  A {} R {}  next {}  clock {:.3f} us\n", format_slot(at),
-                            at < kSlots ? disassemble_order(split_order(order)) : "(past memory)", octal_word(m.a),
-                            octal_word(m.r), format_slot(m.control), static_cast<double>(m.clock) / 1000.0));
-        if (s.reason == StopReason::OrderLimit && m.orders < order_target) {
-          past_break = false;
-          continue;
-        }
+      const std::uint32_t at = m.control;
+      const std::uint32_t order = at < kSlots ? join_order(m.order_to_run(at)) : 0;  // the order buffer's, after a self-store
+      s = m.step(1);
+      spend();
+      if (m.orders != orders_before)
+        print(fmt::format("{}  {:<11}  A {} R {}  next {}  clock {:.3f} us\n", format_slot(at),
+                          at < kSlots ? disassemble_order(split_order(order)) : "(past memory)", octal_word(m.a),
+                          octal_word(m.r), format_slot(m.control), static_cast<double>(m.clock) / 1000.0));
+      if (s.reason == StopReason::OrderLimit && orders_left > 0) {
+        past_break = false;
+        continue;
       }
     } else {
       RunLimits rl;
-      rl.max_orders = order_target == kNoOrderLimit ? 0 : order_target - m.orders;
-      rl.max_time = time_target == kNoTimeLimit ? 0 : time_target - m.clock;
+      rl.max_orders = order_limited ? orders_left : 0;
+      rl.max_time = limit.time ? time_left : 0;
       if (throttle_) rl.max_time = rl.max_time ? std::min(rl.max_time, kThrottleSlice) : kThrottleSlice;
       // At a rate: slices of a hundredth of a second's orders.
       const std::uint64_t slice = throttle_rate_ > 0 ? std::max<std::uint64_t>(1, throttle_rate_ / 100) : 0;
       if (slice != 0) rl.max_orders = rl.max_orders ? std::min(rl.max_orders, slice) : slice;
       s = m.run(rl);
+      spend();
       if (throttle_) {
-        std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds(m.clock - clock_start));
-        if (s.reason == StopReason::TimeLimit && m.clock < time_target) continue;
+        std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds(clock_spent));
+        if (s.reason == StopReason::TimeLimit && time_left > 0) continue;
       }
       if (slice != 0) {
-        std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(static_cast<double>(m.orders - orders_start) /
+        std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(static_cast<double>(orders_spent) /
                                                                                   static_cast<double>(throttle_rate_)));
-        if (s.reason == StopReason::OrderLimit && m.orders < order_target) continue;
+        if (s.reason == StopReason::OrderLimit && orders_left > 0) continue;
       }
     }
     past_break = false;

@@ -81,6 +81,15 @@ class Monitor {
   int quit_code() const { return quit_code_; }
   void set_echo(bool on) { echo_ = on; }
   void set_version(std::string v) { version_ = std::move(v); }  // for `show version` (the program's, given by the CLI)
+  // At most `orders` orders in all the runs still to come (run, continue,
+  // step, and a breakpoint's continue), each stopping at its order limit once
+  // they are spent: `maniac monitor --max-orders`, so a script cannot hang,
+  // and the fuzzer, whose inputs write endless loops.
+  void limit_orders(std::uint64_t orders) { order_budget_ = orders; }
+
+  // The command a word names (its name, an alias or a unique prefix), or
+  // empty: what the line would run.
+  static std::string_view command_named(std::string_view word);
 
   static std::vector<std::string> command_names();  // for completion and help
   static std::vector<std::string> keywords(std::string_view command);
@@ -161,6 +170,7 @@ class Monitor {
   std::uint64_t throttle_rate_ = 0;   // orders a wall-clock second (set throttle RATE); 0: none
   std::string version_ = "(version not known)";
   int do_depth_ = 0;                  // nested `do` scripts
+  std::optional<std::uint64_t> order_budget_;  // orders left to all runs (limit_orders)
   bool echo_ = false;
   bool in_actions_ = false;
   bool interactive_ = false;

@@ -21,11 +21,13 @@ namespace {
 struct MonitorOptions {
   std::string image, script, profile = "maniac", tape, drum;
   bool echo = false;
+  std::uint64_t max_orders = 0;  // 0: no limit
 };
 
 int monitor_command(const MonitorOptions& o) {
   monitor::Monitor mon(std::cout, std::cerr, o.profile);
   mon.set_echo(o.echo);
+  if (o.max_orders != 0) mon.limit_orders(o.max_orders);
   mon.set_version(fmt::format("{} (commit {})", kVersion, kCommit));
   try {
     if (!o.image.empty()) mon.load_file(o.image);
@@ -62,6 +64,9 @@ void register_monitor_command(CLI::App& app) {
   cmd->add_option("--tape", o->tape, "Input tape to load");
   cmd->add_option("--drum", o->drum, "Drum contents to load");
   cmd->add_flag("--echo", o->echo, "Print each command before its output");
+  cmd->add_option("--max-orders", o->max_orders,
+                  "At most N orders in all the session's runs (then each run stops at its order limit): a script cannot hang")
+      ->check(CLI::PositiveNumber);
   cmd->callback([o] {
     const int code = monitor_command(*o);
     if (code != 0) exit_with(code);

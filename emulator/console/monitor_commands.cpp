@@ -137,6 +137,11 @@ const std::vector<Monitor::Command>& Monitor::commands() {
   return table;
 }
 
+std::string_view Monitor::command_named(std::string_view word) {
+  const Command* c = find_command(word);
+  return c == nullptr ? std::string_view() : c->name;
+}
+
 const Monitor::Command* Monitor::find_command(std::string_view name) {
   for (const auto& c : commands()) {
     if (same_word(c.name, name)) return &c;

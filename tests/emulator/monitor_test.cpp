@@ -400,6 +400,27 @@ TEST_F(MonitorTest, LimitsTraceAndReports) {
   ok("assert printer contains \"22\"");
 }
 
+// A run's limit counts the orders it ran, not the machine's count, which a
+// breakpoint's `reset` sets back to 0; and the session's budget
+// (`--max-orders`) ends every run once spent, whatever names the run.
+TEST_F(MonitorTest, LimitsCountWhatTheRunRanAndTheBudgetEndsEveryRun) {
+  ok("load " + kDir + "/sum.img");
+  ok("break done do reset; continue");  // endless without a limit: done, reset, the loop, done ...
+  ok("run 200");
+  EXPECT_EQ(mon_.last_stop().reason, StopReason::OrderLimit);
+  EXPECT_LT(mon_.machine().orders, 200u);  // the count was reset on the way
+
+  ok("load " + kDir + "/sum.img");  // the run left the loop's count spent
+  mon_.limit_orders(30);
+  ok("run");  // the same endless breakpoint, no limit but the budget
+  EXPECT_EQ(mon_.last_stop().reason, StopReason::OrderLimit);
+  const std::uint64_t spent = mon_.machine().orders;
+  ok("co");  // a prefix of continue: the same budget, spent
+  EXPECT_EQ(mon_.last_stop().reason, StopReason::OrderLimit);
+  ok("step 5");
+  EXPECT_EQ(mon_.machine().orders, spent);
+}
+
 TEST_F(MonitorTest, CtrlCStopsARunBetweenOrdersWithTheStateIntact) {
   Image image;
   image.set(0, orders(Op::Add, 1, Op::JumpLeft, 0));  // forever: A += 1

@@ -2,57 +2,61 @@
 // (tests/emulator/monitor/sum.img, which has symbols): every line must end in
 // output or a complaint, never a crash, a hang or a sanitizer report.
 //
-// Two kinds of line are left out. Those naming files (load, save, restore,
-// trace, set profile PATH) would read or write the host's files, and throttle
-// sleeps in real time. A run must carry a small limit, because the fuzzer
+// The monitor's own order budget bounds the runs, whatever form they take
+// (run, a prefix such as `co`, a breakpoint's `reset; continue`): the fuzzer
 // deposits its own endless loops and wants thousands of inputs a second.
+// Commands that reach the host are left out: those naming files (load, save,
+// restore, trace, do, set profile PATH), and throttle, which sleeps in real
+// time. The monitor says which command a word names, prefixes included.
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
-#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "emulator/files/home.hpp"
 #include "emulator/console/monitor.hpp"
 
 namespace {
 
-using namespace maniac::monitor;
+using maniac::monitor::Monitor;
 
-bool touches_host(std::string_view line) {
-  std::string lower(line);
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (const char* word : {"load", "save", "restore", "trace", "throttle"})
-    if (lower.find(word) != std::string::npos) return true;
-  return lower.find("profile") != std::string::npos && lower.find('/') != std::string::npos;
+std::string lower(std::string_view text) {
+  std::string s(text);
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
 }
 
-constexpr std::uint64_t kMaxOrders = 2000;
-constexpr maniac::Nanoseconds kMaxTime = 20'000'000;  // 20 ms of machine time
-constexpr int kMaxRuns = 16;                            // runs in one input
+// Whether a command (a line, or one of a breakpoint's commands) reaches the host.
+bool touches_host(std::string_view command) {
+  const std::size_t start = command.find_first_not_of(" \t");
+  if (start == std::string_view::npos) return false;
+  command.remove_prefix(start);
+  std::string_view word = command.substr(0, command.find_first_of(" \t/"));
+  const std::string_view name = Monitor::command_named(word);
+  for (const char* host : {"load", "save", "restore", "trace", "do", "throttle"})
+    if (name == host) return true;
+  const std::string text = lower(command);
+  if (name == "set") return text.find("throttle") != std::string::npos || text.find('/') != std::string::npos;
+  return false;
+}
 
-// Empty when the line does not run the machine; else whether its limit is small enough.
-std::optional<bool> run_within_limit(std::string_view line) {
-  std::vector<Token> t;
-  try {
-    t = tokenize(line);
-  } catch (const CommandError&) {
-    return std::nullopt;  // the monitor complains about it, which is worth fuzzing
+// A breakpoint's commands follow `do`, separated by `;`: each is checked too.
+bool line_touches_host(std::string_view line) {
+  if (touches_host(line)) return true;
+  const std::string text = lower(line);
+  const std::size_t actions = text.find(" do ");
+  if (actions == std::string::npos) return false;
+  for (std::size_t at = actions + 4; at <= line.size();) {
+    const std::size_t end = std::min(line.find(';', at), line.size());
+    if (touches_host(line.substr(at, end - at))) return true;
+    at = end + 1;
   }
-  if (t.empty()) return std::nullopt;
-  const std::string name = t[0].text.substr(0, t[0].text.find('/'));
-  const bool step = same_word(name, "step") || same_word(name, "s");
-  bool runs = step;
-  for (const char* r : {"run", "continue", "c", "cont", "go"}) runs = runs || same_word(name, r);
-  if (!runs) return std::nullopt;
-  if (t.size() < 2) return step;  // step alone is one order
-  if (const auto ns = parse_time(t[1].text, false)) return *ns <= kMaxTime;
-  if (const auto n = parse_number(t[1].text, 10)) return *n <= kMaxOrders;
-  return true;  // not a limit: the monitor complains, which is worth fuzzing
+  return false;
 }
+
+constexpr std::uint64_t kOrdersPerInput = 40'000;
 
 }  // namespace
 
@@ -61,15 +65,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::ostringstream out, err;
   Monitor monitor(out, err);
   monitor.load_file(image);
+  monitor.limit_orders(kOrdersPerInput);
   const std::string_view input(reinterpret_cast<const char*>(data), size);
-  int runs = 0;
   for (std::size_t at = 0; at < input.size();) {
     const std::size_t end = std::min(input.find('\n', at), input.size());
     const std::string_view line = input.substr(at, end - at);
     at = end + 1;
-    const std::optional<bool> run = run_within_limit(line);
-    if (touches_host(line) || (run && (!*run || ++runs > kMaxRuns))) continue;
-    if (monitor.execute(line) == Outcome::Quit) break;
+    if (line_touches_host(line)) continue;
+    if (monitor.execute(line) == maniac::monitor::Outcome::Quit) break;
   }
   return 0;
 }
