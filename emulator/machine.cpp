@@ -227,7 +227,10 @@ void Machine::clear_stops() {
 }
 
 bool Machine::apply_read_around(std::uint32_t address, Stop& stop) {
-  const auto failure = read_around.access(address, clock, pending_errors_);
+  return read_around_done(read_around.access(address, clock, pending_errors_), stop);
+}
+
+bool Machine::read_around_done(const std::optional<SpotFailure>& failure, Stop& stop) {
   for (const BitError& e : pending_errors_) {
     invalidate(e.address, control);
     memory[e.address] = from_bits(bits(memory[e.address]) ^ (std::uint64_t{1} << (kWordBits - 1 - e.bit)));

@@ -359,6 +359,13 @@ class Machine {
   Stop stop_detail(StopReason reason, std::uint32_t slot, bool drum_transfer) const;
   unsigned code_run(std::uint32_t slot) const;
   bool apply_read_around(std::uint32_t address, Stop& stop);
+  // The fenced loop's access that its cheap path did not take (its clock never goes back in a run).
+  bool read_around_slow(std::uint32_t address, Stop& stop) {
+    const auto failure = read_around.access_slow(address, clock, pending_errors_);
+    if (!failure && pending_errors_.empty()) [[likely]] return false;
+    return read_around_done(failure, stop);
+  }
+  bool read_around_done(const std::optional<SpotFailure>& failure, Stop& stop);  // bit errors applied, the failure reported
 
   Profile profile_;
   std::array<Cell, kSlots + 1> cells_{};  // every slot, and the stop past the last

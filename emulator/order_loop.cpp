@@ -334,7 +334,7 @@ Stop Machine::execute(const RunLimits& limits) {
     const std::uint32_t ra_ = (address); \
     if (!read_around.access_quick(ra_, t)) [[unlikely]] { \
       SAVE(); \
-      if (apply_read_around(ra_, late)) late.slot = PC(); \
+      if (read_around_slow(ra_, late)) late.slot = PC(); \
       RESTORE(); \
     } \
   } while (0)

@@ -77,10 +77,11 @@ std::int64_t floor_div(std::int64_t x, std::int64_t y) { return x / y - (x % y <
 
 // A spot's lane and spill closed as its record: the round it counted, the
 // count, whether it failed in it; and its worst so far.
-void ReadAround::fold(std::uint32_t s, std::int64_t round) {
+[[gnu::always_inline]] inline void ReadAround::fold(std::uint32_t s, std::int64_t round) {
   std::uint16_t& lane = lanes_[lane_of(s)];
   const std::uint32_t n = lane + spill_[s];
   if (n == 0) return;
+  folded_[s / kSide] &= ~(std::uint32_t{1} << (s % kSide));  // its record is this one now, not its row's last fold's
   worst_[s] = std::max(worst_[s], n);
   disturbed_[s] = n;
   round_[s] = round;
@@ -92,76 +93,102 @@ void ReadAround::fold(std::uint32_t s, std::int64_t round) {
 }
 
 // The row's spots closed in `round`, but for the `keep` columns: only those
-// with a count, found 32 lanes at a time.
+// with a count, found 32 lanes at a time. Without spills the fold is kept as
+// the row's last (its counts as they are, the worst by lanes): the spots of
+// the previous fold not counted in this one take their records out of it
+// first (few: a row's counted spots change little from round to round).
 void ReadAround::fold_row(unsigned row, std::int64_t round, std::uint32_t keep) {
-  const std::uint16_t* lane = &lanes_[lane_of(row * kSide)];
+  const std::uint32_t first = row * kSide;
+  std::uint16_t* const lanes = &lanes_[lane_of(first)];
   std::uint32_t counted = 0;
 #if defined(__SSE2__)
   const __m128i zero = _mm_setzero_si128();
-  const auto load = [&](unsigned k) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(lane + 8 * k)); };
+  const auto load = [](const std::uint16_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); };
+  const auto store = [](std::uint16_t* p, __m128i v) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v); };
   // A count packed to a byte stays non-zero (signed saturation), so one byte compare a lane.
-  const __m128i low = _mm_packs_epi16(load(0), load(1)), high = _mm_packs_epi16(load(2), load(3));
+  const __m128i low = _mm_packs_epi16(load(lanes), load(lanes + 8)), high = _mm_packs_epi16(load(lanes + 16), load(lanes + 24));
   counted = ~(static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(low, zero))) |
               static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(high, zero))) << 16);
-#else
-  for (unsigned c = 0; c < kSide; ++c) counted |= static_cast<std::uint32_t>(lane[c] != 0) << c;
-#endif
-  if (spills_ != 0) [[unlikely]] {
-    for (unsigned c = 0; c < kSide; ++c) counted |= static_cast<std::uint32_t>(spill_[row * kSide + c] != 0) << c;
-    for (std::uint32_t m = counted & ~keep; m != 0; m &= m - 1) fold(row * kSide + static_cast<unsigned>(std::countr_zero(m)), round);
+  if (spills_ == 0) [[likely]] {
+    const std::uint32_t folding = counted & ~keep;
+    if (folding == 0) return;
+    const std::uint32_t leaving = folded_[row] & ~folding;
+    if (leaving != 0) {  // their records out of the row's last fold, into their own
+      const std::int64_t last = fold_round_[row];
+      const std::uint32_t last_failed = fold_failed_[row];
+      for (std::uint32_t m = leaving; m != 0; m &= m - 1) {
+        const auto c = static_cast<unsigned>(std::countr_zero(m));
+        disturbed_[first + c] = fold_counts_[first + c];
+        round_[first + c] = last;
+        failed_[first + c] = static_cast<std::uint8_t>((last_failed >> c) & 1);
+      }
+    }
+    std::uint16_t* const failed = &failed_lanes_[lane_of(first)];
+    std::uint16_t* const worst = &worst_lanes_[lane_of(first)];
+    const __m128i bits = _mm_setr_epi16(1, 2, 4, 8, 16, 32, 64, 128);
+    std::uint32_t failed_bits = 0;
+    for (unsigned k = 0; k < kSide; k += 8) {
+      const __m128i m = _mm_cmpeq_epi16(_mm_and_si128(_mm_set1_epi16(static_cast<short>((folding >> k) & 0xff)), bits), bits);
+      const __m128i n = load(lanes + k), f = load(failed + k), w = load(worst + k);
+      store(&fold_counts_[first + k], n);  // read only for the folded spots
+      store(lanes + k, _mm_andnot_si128(m, n));
+      store(failed + k, _mm_andnot_si128(m, f));
+      store(worst + k, _mm_adds_epu16(w, _mm_subs_epu16(_mm_and_si128(n, m), w)));  // the larger, unsigned
+      failed_bits |= (static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_packs_epi16(_mm_and_si128(f, m), zero))) & 0xff) << k;
+    }
+    folded_[row] = folding;
+    fold_failed_[row] = failed_bits;
+    fold_round_[row] = round;
     return;
   }
-  // fold() without spills.
-  std::uint16_t* const lanes = &lanes_[lane_of(row * kSide)];
-  std::uint16_t* const failed = &failed_lanes_[lane_of(row * kSide)];
-  const std::uint32_t first = row * kSide;
-  for (std::uint32_t m = counted & ~keep; m != 0; m &= m - 1) {
-    const auto c = static_cast<unsigned>(std::countr_zero(m));
-    const std::uint32_t n = lanes[c];
-    worst_[first + c] = std::max(worst_[first + c], n);
-    disturbed_[first + c] = n;
-    round_[first + c] = round;
-    failed_[first + c] = failed[c] != 0;
-    lanes[c] = 0;
-    failed[c] = 0;
-  }
+#else
+  for (unsigned c = 0; c < kSide; ++c) counted |= static_cast<std::uint32_t>(lanes[c] != 0) << c;
+#endif
+  for (unsigned c = 0; c < kSide; ++c) counted |= static_cast<std::uint32_t>(spill_[first + c] != 0) << c;
+  for (std::uint32_t m = counted & ~keep; m != 0; m &= m - 1) fold(first + static_cast<unsigned>(std::countr_zero(m)), round);
 }
 
 // Row `row` as it must be for an access at `clock` in `column` or a column
-// beside it: a round of the regenerator finished over the row since it was
-// last brought up to date is folded; in a round in progress over the row,
-// the spots the regenerator has passed of the three columns are folded one
-// by one (the row's early columns). Returns the clock before which the row
-// needs nothing more: its next round's start, or `clock` while one is in
-// progress over it.
-Nanoseconds ReadAround::bring_up_to_date(unsigned row, unsigned column, Nanoseconds clock) {
-  const Nanoseconds span = static_cast<Nanoseconds>(kSide - 1) * spot_period_;
-  Nanoseconds start = start_[row];  // round lane_round_ + 1's pass over the row
-  if (clock >= start + span) {
-    std::int64_t l = lane_round_[row];
-    fold_row(row, l, early_[row]);
-    early_[row] = 0;
-    ++l;
-    start += raster_;
-    if (clock >= start + span) {  // more rounds went by
-      fold_row(row, l, 0);
-      const Nanoseconds first = static_cast<Nanoseconds>(row * kSide) * spot_period_;
-      l = floor_div(clock - first - span, raster_);
-      start = (l + 1) * raster_ + first;
-    }
-    lane_round_[row] = l;
-    start_[row] = start;
-    if (later_[row]) [[unlikely]] reseed(row);
+// beside it. A round of the regenerator finished over the row since it was
+// last brought up to date is folded (pass_over(), out of line: once a round);
+// in a round in progress over the row, the spots the regenerator has passed
+// of the three columns are folded one by one (the row's early columns).
+// Returns the clock before which the row needs nothing more: its next
+// round's start, or `clock` while one is in progress over it.
+[[gnu::always_inline]] inline Nanoseconds ReadAround::bring_up_to_date(unsigned row, unsigned column, Nanoseconds clock) {
+  if (clock < start_[row]) return start_[row];
+  if (clock >= start_[row] + static_cast<Nanoseconds>(kSide - 1) * spot_period_) [[unlikely]] {
+    pass_over(row, clock);
+    if (clock < start_[row]) return start_[row];
   }
-  if (clock < start) return start;
-  const Nanoseconds into = clock - start;
-  for (unsigned c = column == 0 ? 0 : column - 1; c <= column + 1 && c < kSide; ++c)
-    if (into >= static_cast<Nanoseconds>(c) * spot_period_ && !((early_[row] >> c) & 1)) {
-      fold(row * kSide + c, lane_round_[row]);
-      early_[row] |= std::uint32_t{1} << c;
-    }
+  const Nanoseconds into = clock - start_[row];
+  const unsigned first = column == 0 ? 0 : column - 1, last = column + 1 < kSide ? column + 1 : column;
+  std::uint32_t passed = 0;
+  for (unsigned c = first; c <= last; ++c) passed |= static_cast<std::uint32_t>(into >= static_cast<Nanoseconds>(c) * spot_period_) << c;
+  passed &= ~early_[row];
+  early_[row] |= passed;
+  for (; passed != 0; passed &= passed - 1) fold(row * kSide + static_cast<unsigned>(std::countr_zero(passed)), lane_round_[row]);
   if (later_[row]) [[unlikely]] reseed(row);
   return clock;
+}
+
+void ReadAround::pass_over(unsigned row, Nanoseconds clock) {
+  const Nanoseconds span = static_cast<Nanoseconds>(kSide - 1) * spot_period_;
+  Nanoseconds start = start_[row];  // round lane_round_ + 1's pass over the row
+  std::int64_t l = lane_round_[row];
+  fold_row(row, l, early_[row]);
+  early_[row] = 0;
+  ++l;
+  start += raster_;
+  if (clock >= start + span) {  // more rounds went by
+    fold_row(row, l, 0);
+    const Nanoseconds first = static_cast<Nanoseconds>(row * kSide) * spot_period_;
+    l = floor_div(clock - first - span, raster_);
+    start = (l + 1) * raster_ + first;
+  }
+  lane_round_[row] = l;
+  start_[row] = start;
+  if (later_[row]) [[unlikely]] reseed(row);
 }
 
 // A spot with no count whose record is of the round its lane is now in
@@ -173,13 +200,13 @@ void ReadAround::reseed(unsigned row) {
   for (unsigned c = 0; c < kSide; ++c) {
     const std::uint32_t s = row * kSide + c;
     const std::int64_t l = lane_round(s);
-    if (count(s) == 0 && round_[s] == l && disturbed_[s] != 0) {
-      spill_[s] = disturbed_[s];
+    if (count(s) == 0 && record_round(s) == l && record_disturbed(s) != 0) {
+      spill_[s] = record_disturbed(s);
       ++spills_;
-      failed_lanes_[lane_of(s)] = failed_[s] ? 0xffff : 0;
+      failed_lanes_[lane_of(s)] = record_failed(s) ? 0xffff : 0;
       budget_ = granted_ = 0;  // counts grew: the budget counted again
     }
-    later |= round_[s] > l;
+    later |= record_round(s) > l;
   }
   later_[row] = later;
 }
@@ -212,7 +239,7 @@ std::optional<SpotFailure> ReadAround::access_slow(std::uint32_t address, Nanose
   const unsigned row = address / kSide, column = address % kSide;
   Nanoseconds thr = std::numeric_limits<Nanoseconds>::max();
   for (unsigned q = row == 0 ? 0 : row - 1; q <= row + 1 && q < kSide; ++q)
-    thr = std::min(thr, clock < start_[q] ? start_[q] : bring_up_to_date(q, column, clock));
+    thr = std::min(thr, bring_up_to_date(q, column, clock));
   thr_[row] = thr;
   if (budget_ == 0) return access_exact(address, errors);
   --budget_;

@@ -82,6 +82,8 @@ class ReadAround {
     add_neighbours(address);
     return true;
   }
+  // access() once access_quick() has said no, at a clock not gone back.
+  std::optional<SpotFailure> access_slow(std::uint32_t address, Nanoseconds clock, std::vector<BitError>& errors);
   // The clock is at least `clock` from now on: one gone back is a new start.
   void clock_at(Nanoseconds clock) {
     if (clock < now_) [[unlikely]] {
@@ -106,10 +108,12 @@ class ReadAround {
   // A spot's own record: the most disturbances between two of its
   // regenerations, and its last disturbed round (-1: none), the disturbances
   // in it and whether it failed in it.
-  std::uint32_t worst(std::uint32_t spot) const { return std::max(worst_[spot], count(spot)); }
-  std::int64_t round(std::uint32_t spot) const { return count(spot) != 0 ? lane_round(spot) : round_[spot]; }
-  std::uint32_t disturbed(std::uint32_t spot) const { return count(spot) != 0 ? count(spot) : disturbed_[spot]; }
-  bool failed(std::uint32_t spot) const { return count(spot) != 0 ? failed_lanes_[lane_of(spot)] != 0 : failed_[spot] != 0; }
+  std::uint32_t worst(std::uint32_t spot) const {
+    return std::max({worst_[spot], std::uint32_t{worst_lanes_[lane_of(spot)]}, count(spot)});
+  }
+  std::int64_t round(std::uint32_t spot) const { return count(spot) != 0 ? lane_round(spot) : record_round(spot); }
+  std::uint32_t disturbed(std::uint32_t spot) const { return count(spot) != 0 ? count(spot) : record_disturbed(spot); }
+  bool failed(std::uint32_t spot) const { return count(spot) != 0 ? failed_lanes_[lane_of(spot)] != 0 : record_failed(spot); }
 
   // The same counts, records, limits and random state (what the cheap path
   // keeps besides them is derived).
@@ -139,14 +143,20 @@ class ReadAround {
   }
   std::uint32_t count(std::uint32_t s) const { return lanes_[lane_of(s)] + spill_[s]; }
   std::int64_t lane_round(std::uint32_t s) const { return lane_round_[s / kSide] + ((early_[s / kSide] >> (s % kSide)) & 1); }
+  // A spot's record of its last round folded: its row's last fold's, if it
+  // was counted in it (folded_), else its own.
+  bool in_fold(std::uint32_t s) const { return ((folded_[s / kSide] >> (s % kSide)) & 1) != 0; }
+  std::int64_t record_round(std::uint32_t s) const { return in_fold(s) ? fold_round_[s / kSide] : round_[s]; }
+  std::uint32_t record_disturbed(std::uint32_t s) const { return in_fold(s) ? fold_counts_[s] : disturbed_[s]; }
+  bool record_failed(std::uint32_t s) const { return in_fold(s) ? ((fold_failed_[s / kSide] >> (s % kSide)) & 1) != 0 : failed_[s] != 0; }
   void settle() {  // the cheap accesses since the budget was given, counted
     const std::uint64_t used = granted_ - budget_;
     accesses_ += used;
     if (until_error_ != 0) until_error_ -= used;
     granted_ = budget_;
   }
-  std::optional<SpotFailure> access_slow(std::uint32_t address, Nanoseconds clock, std::vector<BitError>& errors);
   Nanoseconds bring_up_to_date(unsigned row, unsigned column, Nanoseconds clock);
+  void pass_over(unsigned row, Nanoseconds clock);
   void fold(std::uint32_t spot, std::int64_t round);
   void fold_row(unsigned row, std::int64_t round, std::uint32_t keep);
   void reseed(unsigned row);
@@ -186,6 +196,17 @@ class ReadAround {
   std::array<std::uint32_t, kMemoryWords> disturbed_{};
   std::array<std::uint32_t, kMemoryWords> worst_{};
   std::array<std::uint8_t, kMemoryWords> failed_{};
+  // The last fold of each row, kept as it was folded (a fold is a few vector
+  // operations, not a store per spot): the spots counted in it (folded_),
+  // their counts, their failed flags and its round. A spot of a row's last
+  // fold has its record there, not in the arrays above; a spot's worst is the
+  // larger of worst_ and worst_lanes_ (the folds' worst, 16 bits: a fold
+  // without spills has counts of 16 bits).
+  alignas(16) std::array<std::uint16_t, kMemoryWords> fold_counts_{};
+  std::array<std::uint32_t, kSide> folded_{};
+  std::array<std::uint32_t, kSide> fold_failed_{};
+  std::array<std::int64_t, kSide> fold_round_{};
+  alignas(16) std::array<std::uint16_t, kLanes> worst_lanes_{};
   std::uint64_t failures_ = 0;
   std::uint64_t accesses_ = 0;
   std::uint64_t injected_ = 0;

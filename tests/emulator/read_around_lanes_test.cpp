@@ -131,6 +131,39 @@ TEST(ReadAroundLanes, CountsPast16BitsUnderLongRounds) {
   EXPECT_EQ(fast.worst(0524), 140'000u);
 }
 
+// A row's last fold is kept whole (its counted spots, counts, flags and
+// round), and a spot keeps its record there until the row folds again
+// without it: the spots of rows 4 to 6 counted change from round to round
+// (every subset of a column pattern, one round each, with rounds skipped),
+// some with the limit crossed (failed flags in a fold), and the clock goes
+// back twice (a new start takes the folds' records back as counts).
+TEST(ReadAroundLanes, ARowsCountedSpotsChangeFromRoundToRound) {
+  const Nanoseconds period = 50;
+  const Profile p = with(period, 6);
+  const Nanoseconds raster = period * kMemoryWords;
+  std::vector<Access> accesses;
+  std::uint64_t random = 12345;
+  const auto next = [&random] { return random = random * 6364136223846793005ull + 1442695040888963407ull, random >> 33; };
+  for (const Nanoseconds restart : {Nanoseconds{0}, 7 * raster + 3, 2 * raster + 11}) {
+    Nanoseconds clock = restart;
+    for (unsigned round = 0; round < 40; ++round) {
+      const std::uint32_t pattern = static_cast<std::uint32_t>(next());
+      const unsigned hits = 1 + static_cast<unsigned>(next() % 9);
+      for (unsigned k = 0; k < 96; ++k) {
+        const unsigned column = static_cast<unsigned>(next() % 32);
+        if (!((pattern >> column) & 1)) continue;
+        for (unsigned h = 0; h < hits; ++h) {
+          clock += 1 + static_cast<Nanoseconds>(next() % 200);
+          accesses.push_back({(4 + static_cast<std::uint32_t>(next() % 3)) * 32 + column, clock});
+        }
+      }
+      clock += raster * static_cast<Nanoseconds>(1 + next() % 3) / 2;
+    }
+  }
+  for (const auto policy : {ReadAroundPolicy::Count, ReadAroundPolicy::Stop, ReadAroundPolicy::Inject})
+    EXPECT_EQ(replay_both(accesses, p, policy, policy == ReadAroundPolicy::Inject ? 1e-3 : 0, 7, 1), "") << read_around_policy_name(policy);
+}
+
 // A loop that reads a word four times a pass under the IAS profile (a saved
 // state names its profile: a shipped one), run over some 40 rounds of the
 // regenerator: saved after every 37th number of orders (mid-round, in the row
