@@ -125,8 +125,22 @@ void ReadAround::fold_row(unsigned row, std::int64_t round, std::uint32_t keep) 
     }
     std::uint16_t* const failed = &failed_lanes_[lane_of(first)];
     std::uint16_t* const worst = &worst_lanes_[lane_of(first)];
-    const __m128i bits = _mm_setr_epi16(1, 2, 4, 8, 16, 32, 64, 128);
     std::uint32_t failed_bits = 0;
+    if (keep == 0) {  // the whole row: no mask (a spot with no count has none to fold, and no failure in its round)
+      for (unsigned k = 0; k < kSide; k += 8) {
+        const __m128i n = load(lanes + k), f = load(failed + k), w = load(worst + k);
+        store(&fold_counts_[first + k], n);
+        store(lanes + k, zero);
+        store(failed + k, zero);
+        store(worst + k, _mm_adds_epu16(w, _mm_subs_epu16(n, w)));  // the larger, unsigned
+        failed_bits |= (static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_packs_epi16(f, zero))) & 0xff) << k;
+      }
+      folded_[row] = folding;
+      fold_failed_[row] = failed_bits;
+      fold_round_[row] = round;
+      return;
+    }
+    const __m128i bits = _mm_setr_epi16(1, 2, 4, 8, 16, 32, 64, 128);
     for (unsigned k = 0; k < kSide; k += 8) {
       const __m128i m = _mm_cmpeq_epi16(_mm_and_si128(_mm_set1_epi16(static_cast<short>((folding >> k) & 0xff)), bits), bits);
       const __m128i n = load(lanes + k), f = load(failed + k), w = load(worst + k);
