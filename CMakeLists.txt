@@ -55,9 +55,28 @@ add_custom_target(maniac_version
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${MANIAC_VERSION_CPP} -DVERSION=${PROJECT_VERSION}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/app/version.cmake
   BYPRODUCTS ${MANIAC_VERSION_CPP})
-add_executable(maniac sim/app/main.cpp ${MANIAC_VERSION_CPP})
-add_dependencies(maniac maniac_version)
-target_link_libraries(maniac PRIVATE maniac_accuracy maniac_stability maniac_speed maniac_report maniac_programs maniac_sim maniac_asm maniac_console maniac_emulator CLI11::CLI11)
+# Every room's subcommands of `maniac` (emulator/cli.hpp): the only sources
+# that include CLI11, which costs some 8 s of compiler time each, so they are
+# compiled as unity sources, the 14 of them in two (sim/programs/cli.cpp and
+# sim/speed/cli.cpp apart: their `using namespace maniac::sim` would reach the
+# others). The rooms' libraries below them link no CLI11.
+set(MANIAC_COMMAND_SOURCES
+  emulator/console/cli_machine.cpp emulator/console/monitor_cli.cpp
+  asm/cli.cpp asm/annotate_cli.cpp
+  sim/scene_cli.cpp sim/compare.cpp sim/cli.cpp
+  sim/report/cli.cpp sim/accuracy/skip.cpp sim/accuracy/cli.cpp sim/stability/cli.cpp
+  sim/programs/printout_cli.cpp)
+set(MANIAC_COMMAND_SOURCES_SIM sim/programs/cli.cpp sim/speed/cli.cpp)
+add_library(maniac_commands STATIC ${MANIAC_COMMAND_SOURCES} ${MANIAC_COMMAND_SOURCES_SIM} ${MANIAC_VERSION_CPP})
+add_dependencies(maniac_commands maniac_version)
+set_target_properties(maniac_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(${MANIAC_COMMAND_SOURCES} PROPERTIES UNITY_GROUP commands)
+set_source_files_properties(${MANIAC_COMMAND_SOURCES_SIM} PROPERTIES UNITY_GROUP commands_sim)
+target_link_libraries(maniac_commands PUBLIC maniac_accuracy maniac_stability maniac_speed maniac_report maniac_programs
+                      maniac_sim maniac_asm maniac_console maniac_emulator CLI11::CLI11)
+
+add_executable(maniac sim/app/main.cpp)
+target_link_libraries(maniac PRIVATE maniac_commands)
 # A sanitized maniac (tests run it: the bad-input catalogue, the stability
 # report) is told of the system libraries' deliberate leaks as the test
 # programs are (fontconfig's cache, under cairo's text).

@@ -16,11 +16,9 @@ add_library(maniac_asm STATIC
   listing.cpp
   disassembler.cpp
   annotate.cpp
-  cli.cpp
-  annotate_cli.cpp
 )
 target_include_directories(maniac_asm PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(maniac_asm PUBLIC maniac_emulator CLI11::CLI11)
+target_link_libraries(maniac_asm PUBLIC maniac_emulator)
 
 # Coverage for the fuzzer (tests/asm/fuzz_assembler.cpp), and the sanitizer
 # runtime for everything that links this library.

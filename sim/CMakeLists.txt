@@ -3,7 +3,6 @@
 add_library(maniac_sim STATIC
   scene.cpp
   scene_keys.cpp
-  scene_cli.cpp
   snapshots.cpp
   scene_word.cpp
   lattice.cpp
@@ -21,11 +20,9 @@ add_library(maniac_sim STATIC
   simulation.cpp
   checkpoint.cpp
   checkpoint_fields.cpp
-  compare.cpp
-  cli.cpp
 )
 target_include_directories(maniac_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(maniac_sim PUBLIC maniac_emulator CLI11::CLI11 Threads::Threads)
+target_link_libraries(maniac_sim PUBLIC maniac_emulator Threads::Threads)
 
 # Each feature's cost per cycle, on and off (Google Benchmark).
 if(MANIAC_BENCHMARKS)

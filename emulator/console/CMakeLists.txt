@@ -1,9 +1,8 @@
-# The machine's console: `maniac run` and the monitor (break, step, examine,
-# deposit, watch; readline). The machine itself (maniac_emulator) links
-# neither CLI11 nor readline.
+# The machine's console: the monitor (break, step, examine, deposit, watch;
+# readline) and what `maniac run` shows while it runs. Their command lines
+# are in maniac_commands (the top CMakeLists.txt); the machine itself
+# (maniac_emulator) links neither CLI11 nor readline.
 add_library(maniac_console STATIC
-  cli_machine.cpp
-  monitor_cli.cpp
   monitor.cpp
   monitor_commands.cpp
   monitor_parse.cpp
@@ -12,4 +11,4 @@ add_library(maniac_console STATIC
   raster.cpp
   run_watch.cpp
 )
-target_link_libraries(maniac_console PUBLIC maniac_emulator CLI11::CLI11 ${READLINE_LIBRARY})
+target_link_libraries(maniac_console PUBLIC maniac_emulator ${READLINE_LIBRARY})

@@ -10,8 +10,6 @@ add_library(maniac_accuracy STATIC
   sweep.cpp
   scatter.cpp
   report.cpp
-  skip.cpp
-  cli.cpp
 )
 target_include_directories(maniac_accuracy PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(maniac_accuracy PUBLIC maniac_report maniac_programs maniac_sim maniac_emulator PkgConfig::CAIRO CLI11::CLI11)
+target_link_libraries(maniac_accuracy PUBLIC maniac_report maniac_programs maniac_sim maniac_emulator PkgConfig::CAIRO)

@@ -4,8 +4,6 @@ add_library(maniac_programs STATIC
   comparison.cpp
   program.cpp
   registry.cpp
-  cli.cpp
-  printout_cli.cpp
 )
 target_include_directories(maniac_programs PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(maniac_programs PUBLIC maniac_sim maniac_asm maniac_emulator)

@@ -15,7 +15,6 @@ add_library(maniac_report STATIC
   robustness.cpp
   own_scenes.cpp
   report.cpp
-  cli.cpp
 )
 target_include_directories(maniac_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(maniac_report PUBLIC maniac_programs maniac_sim maniac_emulator PkgConfig::CAIRO CLI11::CLI11 Threads::Threads)
+target_link_libraries(maniac_report PUBLIC maniac_programs maniac_sim maniac_emulator PkgConfig::CAIRO Threads::Threads)

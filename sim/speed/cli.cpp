@@ -50,7 +50,7 @@ void bench_speed(const Options& o) {
   fmt::print("neighbour program, scene {}, profile {}, {} cycles; fastest of {} runs each\n", scene.name, setup.profile.name,
              setup.cycles, o.repeat);
   TimedRun fast, instrumented;
-  NativeRun native;
+  NativeTiming native;
   fast.seconds = instrumented.seconds = native.setup_seconds = native.cycle_seconds = 1e300;
   std::unique_ptr<Machine> last_fast, last_instrumented;
   bool same = true;
@@ -67,7 +67,7 @@ void bench_speed(const Options& o) {
     if (f.seconds < fast.seconds) fast = f;
     last_fast = std::move(m);
     if (o.emulator_only) continue;
-    const NativeRun n = run_native(setup);
+    const NativeTiming n = run_native(setup);
     native.setup_seconds = std::min(native.setup_seconds, n.setup_seconds);
     native.cycle_seconds = std::min(native.cycle_seconds, n.cycle_seconds);
     native.e1 = n.e1;

@@ -81,10 +81,10 @@ TimedRun run_instrumented(Machine& m, const NeighbourSetup& setup, std::string* 
   return r;
 }
 
-NativeRun run_native(const NeighbourSetup& setup) {
+NativeTiming run_native(const NeighbourSetup& setup) {
   Scene fixed = setup.scene;
   fixed.precision = Precision::Fixed40;
-  NativeRun r;
+  NativeTiming r;
   double start = thread_seconds();
   Fixed40Model model(fixed);
   r.setup_seconds = thread_seconds() - start;

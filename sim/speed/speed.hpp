@@ -44,11 +44,11 @@ TimedRun run_instrumented(Machine& m, const NeighbourSetup& setup, std::string* 
 
 // The native 40-bit model: its construction (the candidates, the first eight
 // and the forces of cycle 0) and its cycles, timed apart.
-struct NativeRun {
+struct NativeTiming {
   double setup_seconds = 0;
   double cycle_seconds = 0;
   Word e1 = 0, e2 = 0;  // after the last cycle
 };
-NativeRun run_native(const NeighbourSetup& setup);
+NativeTiming run_native(const NeighbourSetup& setup);
 
 }  // namespace maniac::sim

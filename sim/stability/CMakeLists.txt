@@ -10,7 +10,6 @@ add_library(maniac_stability STATIC
   tangling.cpp
   faults.cpp
   report.cpp
-  cli.cpp
 )
 target_include_directories(maniac_stability PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(maniac_stability PUBLIC maniac_report maniac_programs maniac_sim maniac_emulator CLI11::CLI11)
+target_link_libraries(maniac_stability PUBLIC maniac_report maniac_programs maniac_sim maniac_emulator)

@@ -4,7 +4,7 @@
 maniac_test(jacobian_program_tests jacobian_program_test.cpp)
 target_link_libraries(jacobian_program_tests PRIVATE maniac_programs)
 maniac_test(neighbour_program_tests neighbour_program_test.cpp)
-target_link_libraries(neighbour_program_tests PRIVATE maniac_programs)
+target_link_libraries(neighbour_program_tests PRIVATE maniac_commands)
 
 # The monitor on a historical program: break at the end of a cycle, check E1
 # and E2 against traces/problem1.trace, save, restore and go on.

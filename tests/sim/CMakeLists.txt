@@ -12,7 +12,7 @@ maniac_test(sim_tests
   cli_test.cpp
   scene_keys_test.cpp
 )
-target_link_libraries(sim_tests PRIVATE maniac_sim)
+target_link_libraries(sim_tests PRIVATE maniac_commands)  # cli_test and fixed40_test: the commands
 
 # Native checkpoints: saved and resumed in process for every kind of run, and
 # `maniac native` killed with SIGKILL and resumed.
@@ -25,7 +25,7 @@ add_dependencies(native_checkpoint_tests maniac)
 # write the points as CSV, VTK PolyData and a ParaView collection, read back
 # here and checked against the runs' own states.
 maniac_test(snapshot_tests snapshots_test.cpp)
-target_link_libraries(snapshot_tests PRIVATE maniac_report)
+target_link_libraries(snapshot_tests PRIVATE maniac_commands)
 
 # README.md's walk-through from a fresh clone to ParaView files and a report, run as written.
 add_test(NAME readme_walkthrough COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_walkthrough.sh $<TARGET_FILE:maniac> ${PROJECT_SOURCE_DIR})
