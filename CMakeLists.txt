@@ -57,7 +57,7 @@ add_custom_target(maniac_version
   BYPRODUCTS ${MANIAC_VERSION_CPP})
 # Every room's subcommands of `maniac` (emulator/cli.hpp): the only sources
 # that include CLI11, which costs some 8 s of compiler time each, so they are
-# compiled as unity sources, the 14 of them in two (sim/programs/cli.cpp and
+# compiled as unity sources, the 15 of them in two (sim/programs/cli.cpp and
 # sim/speed/cli.cpp apart: their `using namespace maniac::sim` would reach the
 # others). The rooms' libraries below them link no CLI11.
 set(MANIAC_COMMAND_SOURCES
@@ -65,7 +65,7 @@ set(MANIAC_COMMAND_SOURCES
   asm/cli.cpp asm/annotate_cli.cpp
   sim/scene_cli.cpp sim/compare.cpp sim/cli.cpp
   sim/report/cli.cpp sim/accuracy/skip.cpp sim/accuracy/cli.cpp sim/stability/cli.cpp
-  sim/programs/printout_cli.cpp)
+  sim/programs/printout_cli.cpp sim/app/app.cpp)
 set(MANIAC_COMMAND_SOURCES_SIM sim/programs/cli.cpp sim/speed/cli.cpp)
 add_library(maniac_commands STATIC ${MANIAC_COMMAND_SOURCES} ${MANIAC_COMMAND_SOURCES_SIM} ${MANIAC_VERSION_CPP})
 add_dependencies(maniac_commands maniac_version)

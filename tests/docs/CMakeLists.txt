@@ -14,7 +14,7 @@ maniac_cli_test(reproduce_unwritable_out 1
   "^maniac reproduce: cannot write the folder /nonexistent-maniac/x: the folder /nonexistent-maniac does not exist $"
   reproduce --out /nonexistent-maniac/x)
 
-# Every command's --help has an example line (the table in sim/app/main.cpp, or the command's own footer).
+# Every command's --help has an example line (the table in sim/app/app.cpp, or the command's own footer).
 add_test(NAME docs.help_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_test.sh $<TARGET_FILE:maniac>)
 
 # `maniac run`: standard output holds the printer's output alone (sum.img prints
