@@ -186,7 +186,9 @@ TEST(ReadAroundLanes, SavedStateResumedMidRound) {
     constexpr std::uint64_t kOrders = 20'000;
     ASSERT_EQ(whole->run({kOrders, 0}).reason, StopReason::OrderLimit);
     ASSERT_GT(whole->clock, 40 * p.regeneration_spot * static_cast<Nanoseconds>(kMemoryWords));
-    if (policy == ReadAroundPolicy::Inject) ASSERT_GT(whole->read_around.injected(), 0u);
+    if (policy == ReadAroundPolicy::Inject) {
+      ASSERT_GT(whole->read_around.injected(), 0u);
+    }
     for (std::uint64_t split = 1; split < kOrders; split += 37) {
       auto first = start();
       ASSERT_EQ(first->run({split, 0}).reason, StopReason::OrderLimit);
