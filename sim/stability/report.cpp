@@ -135,7 +135,7 @@ std::string time_step_section(const Options& o, StabilityReport&) {
   std::string md = "### Time step\n\n";
   md += fmt::format("Sound speed: a standing longitudinal wave (amplitude {}, wavelength {}) on the periodic lattice "
                     "(`stress-lattice`, Euclidean ranking), dt = {}: first zero of the mode at t = {:.4f}, so c = omega / k = "
-                    "{:.4f} spacings per unit time (the estimate sqrt(8 a / 4 m) in docs/method.md is {:.4f}). The same wave with the "
+                    "{:.4f} spacings per unit time (the long-wave estimate sqrt(a / m) in docs/method.md is {:.4f}). The same wave with the "
                     "1953 ranking (|dx| + |dy|) first crosses zero at t = {:.4f}: the deformation switches the diagonal and the "
                     "axial neighbours at once, and there is no wave to time.\n\n",
                     c.amplitude, c.wavelength, dt_name(c.dt), c.quarter_period, c.c, c.c_estimate, cm.quarter_period);

@@ -50,7 +50,7 @@ SoundSpeed calibrate_sound_speed(const Scene& lattice_scene, double amplitude, d
   out.amplitude = amplitude;
   out.wavelength = height;
   out.dt = dt;
-  out.c_estimate = std::sqrt(8 * s.a / (4 * s.mass));
+  out.c_estimate = std::sqrt(s.a / s.mass);  // the long-wave limit: the diagonal bonds cancel for a longitudinal wave (docs/method.md)
   double before = mode();
   for (int c = 1; c < 100000; ++c) {
     plan.step();

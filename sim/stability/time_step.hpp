@@ -15,7 +15,7 @@ struct SoundSpeed {
   double amplitude = 0, wavelength = 0, dt = 0;
   double quarter_period = 0;  // first zero of the mode's amplitude
   double c = 0;               // omega / k
-  double c_estimate = 0;      // sqrt(k a / (4 m)), k = 8: the estimate in docs/method.md
+  double c_estimate = 0;      // sqrt(a / m): the long-wave estimate in docs/method.md
 };
 // A longitudinal standing wave (displacement along y, wavelength the box
 // height) on the periodic lattice scene; the metric is the scene's.
