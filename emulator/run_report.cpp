@@ -10,8 +10,9 @@ namespace maniac {
 
 std::string describe_stop(const Machine& m, const Stop& stop) {
   std::string where;
-  if (stop.slot < kSlots) where = fmt::format(" at {} ({})", format_slot(stop.slot),
-                                              disassemble_order(order_at(m.memory[stop.slot / 2], stop.slot % 2 == 1)));
+  // The order that runs there: a right order its left order has just
+  // rewritten is the buffered old one, not what the word now holds.
+  if (stop.slot < kSlots) where = fmt::format(" at {} ({})", format_slot(stop.slot), disassemble_order(m.order_to_run(stop.slot)));
   return fmt::format("stopped: {}{}{}\n", stop_name(stop.reason), where, stop.detail.empty() ? "" : ": " + stop.detail);
 }
 

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "emulator/run_report.hpp"
 #include "emulator/state.hpp"
 #include "tests/emulator/machine_fixture.hpp"
 
@@ -418,7 +419,10 @@ TEST(SelfRewrite, StopAtTheOldRightOrderNamesIt) {
     auto m = load({{0, W(O(Op::Store, 0), O(Op::StoreAddrRight, 02000))}});
     m->a = unknown;
     if (via_state) {
-      EXPECT_EQ(m->step(1).reason, StopReason::OrderLimit);
+      const Stop before = m->step(1);
+      EXPECT_EQ(before.reason, StopReason::OrderLimit);
+      // The stop before it names the order that will run there, not the word's new right half.
+      EXPECT_NE(describe_stop(*m, before).find("at 0000 R (STAR   2000)"), std::string::npos) << describe_stop(*m, before);
       *m = parse_state("buffered.state", format_state(*m));
     }
     const Stop s = run_all(*m);
