@@ -3,6 +3,7 @@
 # neither CLI11 nor readline.
 add_library(maniac_console STATIC
   cli_machine.cpp
+  monitor_attach.cpp
   monitor_cli.cpp
   monitor.cpp
   monitor_commands.cpp
@@ -10,6 +11,9 @@ add_library(maniac_console STATIC
   monitor_points.cpp
   monitor_readline.cpp
   raster.cpp
+  raster_png.cpp
   run_watch.cpp
 )
-target_link_libraries(maniac_console PUBLIC maniac_emulator CLI11::CLI11 ${READLINE_LIBRARY})
+# cairo only for `show raster ... png FILE` (raster_png.cpp): the same library the
+# report's pictures use, not the report's canvas (emulator/ links nothing of sim/).
+target_link_libraries(maniac_console PUBLIC maniac_emulator CLI11::CLI11 ${READLINE_LIBRARY} PkgConfig::CAIRO)

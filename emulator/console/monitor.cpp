@@ -80,12 +80,19 @@ Monitor::Monitor(std::ostream& out, std::ostream& err, const std::string& profil
 Monitor::~Monitor() { end_session(0); }
 
 int Monitor::end_session(int code) {
-  try {
-    trace_.commit();  // the session ended: the trace is whole
-  } catch (const std::exception& e) {
-    err_ << "error: " << e.what() << "\n";
-    if (code == 0) code = kExitFailed;
-  }
+  const auto finish = [&](auto&& step) {
+    try {
+      step();
+    } catch (const std::exception& e) {
+      err_ << "error: " << e.what() << "\n";
+      if (code == 0) code = kExitFailed;
+    }
+  };
+  finish([&] { trace_.commit(); });  // the session ended: the trace is whole
+  // The attached printer's file appears whole, the attached drum is written back.
+  for (const char* device : {"printer", "drum"})
+    if (!attached_to(device).empty()) finish([&] { print(detach(device)); });
+  out_.flush();
   return code;
 }
 
@@ -127,7 +134,9 @@ void Monitor::load_file(const std::string& path, std::string kind) {
   }
   if (kind == "image") {
     const Image image = parse_image(path, std::move(contents));
+    sync_printer();
     m_->load(image);
+    printer_cleared();
     symbols_ = Symbols(image.symbols);
     sections_ = sections_of(image.symbols);
     start_slot_ = m_->control;
@@ -140,13 +149,16 @@ void Monitor::load_file(const std::string& path, std::string kind) {
                       image.symbols.size(), format_slot(start_slot_)));
   } else if (kind == "tape") {
     m_->tape = parse_tape(path, std::move(contents));
+    tape_file_.clear();  // another tape is in: attach tape names its file again
     print(fmt::format("loaded tape {}: {} words\n", path, m_->tape.words.size()));
   } else if (kind == "drum") {
     m_->drum = parse_drum(path, std::move(contents), m_->profile().drum_words);
     print(fmt::format("loaded drum {}\n", path));
   } else if (kind == "state") {
     auto fresh = std::make_unique<Machine>(parse_state(path, std::move(contents)));
+    sync_printer();
     m_ = std::move(fresh);
+    printer_cleared();  // what the state had printed is not printed again
     history_.clear();
     forget_execution();
     attach();
@@ -317,6 +329,7 @@ Outcome Monitor::execute(std::string_view line) {
     if (in_actions_ && c->runs_machine)
       args.fail("a breakpoint's commands cannot run the machine (only a final continue may)");
     (this->*c->handler)(args);
+    sync_printer();
     if (quit_requested_) result = Outcome::Quit;
   } catch (const CommandError& e) {
     complain(e.what());

@@ -134,6 +134,8 @@ class Monitor {
   void cmd_echo(Args& a);
   void cmd_quit(Args& a);
   void cmd_do(Args& a);
+  void cmd_attach(Args& a);
+  void cmd_detach(Args& a);
 
   // The run loop (monitor.cpp): runs to a stop the user should see, taking
   // breakpoint counts, candidates and command lists into account.
@@ -151,6 +153,13 @@ class Monitor {
   std::string order_text(std::uint32_t order20) const;
   void print(std::string_view text);
   void complain(std::string_view message);
+  // attach/detach (monitor_attach.cpp). The printer's new characters go to
+  // its attached file after every command; before the machine's printer is
+  // cleared (reset, run, load) what it holds is sent first.
+  void sync_printer();
+  void printer_cleared() { printer_sent_ = m_->printer.output.size(); }
+  std::string detach(std::string_view device);  // what it did, for the user
+  std::string attached_to(std::string_view device) const;  // for show devices
 
   std::ostream& out_;
   std::ostream& err_;
@@ -165,6 +174,11 @@ class Monitor {
   AtomicStream trace_;  // whole or absent to a reader: renamed into place at trace off
   std::string trace_path_;
   Range trace_range_{0, kMemoryWords - 1};
+  std::string tape_file_;        // attach tape: the file the tape came from
+  AtomicStream printer_file_;    // attach printer: whole or absent to a reader, renamed at detach
+  std::size_t printer_sent_ = 0; // characters of the printer's output already in printer_file_
+  std::string drum_file_;        // attach drum: written back at detach unless read-only
+  bool drum_read_only_ = false;
   Stop last_stop_;
   bool throttle_ = false;             // at the machine's own speed (set throttle 1953, throttle on)
   std::uint64_t throttle_rate_ = 0;   // orders a wall-clock second (set throttle RATE); 0: none

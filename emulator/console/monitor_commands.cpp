@@ -96,7 +96,7 @@ const std::vector<Monitor::Command>& Monitor::commands() {
        "location and half, order, address, A and R before it, the clock in microseconds before it.\n"
        "  trace run.trace\n  trace loop.trace loop..loop+7\n  trace off\n",
        &Monitor::cmd_trace},
-      {"show", "", "show clock|registers|breakdown|readaround [N]|raster [BIT]|drum|printer|stop|symbols|profile|points|version|devices",
+      {"show", "", "show clock|registers|breakdown|readaround [N]|raster [BIT] [png FILE]|drum|printer|stop|symbols|profile|points|version|devices",
        "show the machine's clock, time breakdown, read-around report, drum, printer, ...",
        "  show clock        machine time and orders executed\n"
        "  show breakdown    time by order class and by program section (symbols sec_NAME)\n"
@@ -105,6 +105,7 @@ const std::vector<Monitor::Command>& Monitor::commands() {
        "  show printer      what the printer has printed\n  show stop         why the machine last stopped\n"
        "  show raster       the 32 x 32 spots of a Williams tube: read-around records as shades\n"
        "  show raster 39    tube 39's bits (the low bit of every word)\n"
+       "  show raster png face.png      the same as a picture, with a legend\n"
        "  show version      this program's version\n  show devices      the memory, drum, tape and printer\n",
        &Monitor::cmd_show},
       {"registers", "regs", "registers", "A, R, control, clock and the overflow flag on one screen", "  registers\n",
@@ -131,6 +132,15 @@ const std::vector<Monitor::Command>& Monitor::commands() {
        "It stops at the first command that fails, naming the file and line. %0 is the file's name, %% a per cent sign.\n"
        "  do setup.mon prog.img 0100\n",
        &Monitor::cmd_do},
+      {"attach", "", "attach [-r] tape|printer|drum FILE", "bind a device to a file for the session (SIMH's attach)",
+       "tape: read the file as the input tape (as load tape). printer: what it prints from\n"
+       "now on goes to the file, which appears whole at detach or at the session's end.\n"
+       "drum: load the file (none yet: a blank drum) and write the drum back to it at\n"
+       "detach or at the session's end; -r leaves the file unchanged. show devices lists them.\n"
+       "  attach tape problem1.tape\n  attach printer run.out\n  attach drum work.drum\n  attach -r drum seed.drum\n",
+       &Monitor::cmd_attach},
+      {"detach", "", "detach tape|printer|drum|all", "end an attach: the printer's file appears, the drum is written back",
+       "  detach printer\n  detach all\n", &Monitor::cmd_detach},
       {"quit", "q exit", "quit [CODE|stop]", "leave the monitor (exit code CODE, or that of the last stop)",
        "  quit\n  quit stop      exit as `maniac run` would after the last stop\n", &Monitor::cmd_quit},
   };
@@ -191,6 +201,8 @@ std::vector<std::string> Monitor::keywords(std::string_view command) {
   if (n == "trace") return {"off"};
   if (n == "throttle") return {"on", "off"};
   if (n == "delete") return {"all"};
+  if (n == "attach") return {"tape", "printer", "drum", "-r"};
+  if (n == "detach") return {"tape", "printer", "drum", "all"};
   if (n == "examine" || n == "deposit" || n == "assert")
     return {"A", "R", "control", "clock", "orders", "overflow", "overflows", "tape", "stop", "printer"};
   return {};
@@ -315,7 +327,9 @@ void Monitor::cmd_restore(Args& a) {
 
 void Monitor::cmd_reset(Args& a) {
   a.expect_end();
+  sync_printer();
   m_->reset();
+  printer_cleared();
   m_->control = start_slot_;
   history_.clear();
   forget_execution();
@@ -341,7 +355,9 @@ GoLimit Monitor::parse_limit(Args& a) {
 
 void Monitor::cmd_run(Args& a) {
   const GoLimit limit = parse_limit(a);
+  sync_printer();
   m_->reset();
+  printer_cleared();
   m_->control = start_slot_;
   history_.clear();
   forget_execution();
@@ -776,7 +792,18 @@ void Monitor::cmd_show(Args& a) {
     print(fmt::format("clock: {} ns = {}; {} orders executed\n", m.clock, format_time(m.clock), m.orders));
   } else if (same_word(what, "raster")) {
     std::optional<unsigned> bit;
-    if (!a.done()) bit = static_cast<unsigned>(a.count("a tube: a machine bit 0-39 (0 the sign)", 0, 39));
+    if (!a.done() && !same_word(a.peek()->text, "png"))
+      bit = static_cast<unsigned>(a.count("a tube: a machine bit 0-39 (0 the sign)", 0, 39));
+    if (a.accept("png")) {
+      const std::string path = a.next("a PNG file to write");
+      a.expect_end();
+      const std::optional<RasterFace> face = raster_face(m, bit);
+      if (!face) a.fail("read-around accounting is off (set readaround count), or give a tube: show raster BIT png FILE");
+      check_writable(path);
+      write_file_atomically(path, raster_png(*face));
+      print(fmt::format("drew the raster ({} x {} spots) in {}\n", ReadAround::kSide, ReadAround::kSide, path));
+      return;
+    }
     a.expect_end();
     print(draw_raster(m, bit));
   } else if (same_word(what, "version")) {
@@ -787,10 +814,16 @@ void Monitor::cmd_show(Args& a) {
     const Profile& p = m.profile();
     std::string out = fmt::format("memory   Williams tubes, {} words of 40 bits{}\n", kMemoryWords,
                                   image_path_.empty() ? "" : ", loaded from " + image_path_);
-    out += fmt::format("drum     {} words, {} a track, one revolution {}\n", p.drum_words, p.drum_words_per_track,
-                       format_time(p.drum_revolution));
-    out += fmt::format("tape     {} words, next {}{}\n", m.tape.words.size(), m.tape.position, m.tape.at_end() ? " (at the end)" : "");
-    out += fmt::format("printer  {} characters printed\n", m.printer.output.size());
+    const auto file = [&](std::string_view device, std::string_view how) {
+      const std::string f = attached_to(device);
+      return f.empty() ? std::string() : fmt::format("; attached to {}{}", f, how);
+    };
+    out += fmt::format("drum     {} words, {} a track, one revolution {}{}\n", p.drum_words, p.drum_words_per_track,
+                       format_time(p.drum_revolution),
+                       file("drum", drum_read_only_ ? " (read only)" : " (written back at detach)"));
+    out += fmt::format("tape     {} words, next {}{}{}\n", m.tape.words.size(), m.tape.position,
+                       m.tape.at_end() ? " (at the end)" : "", file("tape", ""));
+    out += fmt::format("printer  {} characters printed{}\n", m.printer.output.size(), file("printer", " (the file whole at detach)"));
     print(out);
   } else if (same_word(what, "breakdown")) {
     a.expect_end();

@@ -43,7 +43,8 @@ char** complete(const char* text, int start, int) {
     std::string command = line.substr(begin, first_end == std::string::npos ? std::string::npos : first_end - begin);
     command = command.substr(0, command.find('/'));
     completion_words = Monitor::keywords(command);
-    if (command == "load" || command == "save" || command == "restore" || command == "trace") {
+    const std::string_view named = Monitor::command_named(command);
+    if (named == "load" || named == "save" || named == "restore" || named == "trace" || named == "attach" || named == "do") {
       rl_attempted_completion_over = 0;  // and file names
       if (completion_words.empty()) return nullptr;
     }

@@ -2,10 +2,12 @@
 // (break, step, examine, deposit, watch, history, save/restore), the script
 // files in monitor/, and the parser's answers to bad commands.
 #include <gtest/gtest.h>
+#include <cairo.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,8 @@
 
 #include "emulator/image.hpp"
 #include "emulator/console/monitor.hpp"
+#include "emulator/console/raster.hpp"
+#include "emulator/files/text_lines.hpp"
 #include "emulator/orders.hpp"
 #include "emulator/trace.hpp"
 
@@ -189,7 +193,7 @@ TEST_F(MonitorTest, BadCommandsGetOneLineSayingWhatWasExpected) {
                                  "time-limit, ...), got \"stopped\"; usage: assert WHAT OP VALUE\n"},
       {"echo \"open", "error: unterminated string (expected a closing \")\n"},
       {"show everything", "error: show: cannot show \"everything\"; usage: show "
-                          "clock|registers|breakdown|readaround [N]|raster [BIT]|drum|printer|stop|symbols|profile|points|version|devices\n"},
+                          "clock|registers|breakdown|readaround [N]|raster [BIT] [png FILE]|drum|printer|stop|symbols|profile|points|version|devices\n"},
       {"set readaround sometimes", "error: set: expected a read-around policy (off, count, warn, stop or inject), got "
                                    "\"sometimes\"; usage: set readaround POLICY [RATE [SEED]] | set overflow-stop on|off "
                                    "| set profile NAME | set echo on|off | set throttle RATE|1953|off\n"},
@@ -293,7 +297,7 @@ TEST_F(MonitorTest, SimhRangesPrefixesAndSwitches) {
   // Unique prefixes: dep, exa, cont; "de" could be delete or deposit.
   EXPECT_EQ(ok("dep A 5"), "A: 00000000000005\n");
   EXPECT_EQ(ok("exa/o A"), "A: 00000000000005\n");
-  EXPECT_EQ(bad("de A 5"), "error: command \"de\" is ambiguous (expected more of one of: delete, deposit)\n");
+  EXPECT_EQ(bad("de A 5"), "error: command \"de\" is ambiguous (expected more of one of: delete, deposit, detach)\n");
   EXPECT_EQ(bad("zz"), "error: unknown command \"zz\" (expected a command; \"help\" lists them)\n");
   // Switches: -m orders, -o octal, -d integer, -f fraction; deposit -d, -f, -o.
   EXPECT_EQ(ok("e -m 0"), ok("e/s 0"));
@@ -362,6 +366,146 @@ TEST_F(MonitorTest, ShowRasterDrawsATubesSpots) {
   EXPECT_NE(ra.find("X failed (0 spots)"), std::string::npos) << ra;
   EXPECT_EQ(std::count(ra.begin(), ra.end(), '|'), 64);
   EXPECT_NE(bad("show raster 40").find("a machine bit 0-39"), std::string::npos);
+}
+
+// SIMH's attach and detach: the tape read from a file, the printer's output
+// to a file that appears whole at detach or at the session's end, the drum
+// loaded from a file and written back to it.
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Reads one word of the tape and prints it, then halts.
+void write_echo_program(const std::string& path) {
+  std::ofstream(path) << "maniac-image 2\n"
+                      << fmt::format("0000 {}\n", octal_word(orders(Op::TapeRead, 0100, Op::PrintWord, 0100)))
+                      << fmt::format("0001 {}\n", octal_word(orders(Op::Halt, 0, Op::Halt, 0)));
+}
+
+TEST_F(MonitorTest, AttachTapeAndPrinter) {
+  write_echo_program("echo.img");
+  write("five.tape", "maniac-tape 1\n5\n");
+  ok("load echo.img");
+  EXPECT_EQ(ok("attach tape five.tape"), "loaded tape five.tape: 1 words\n");
+  EXPECT_EQ(mon_.machine().tape.words.size(), 1u);
+  EXPECT_NE(ok("attach printer out.txt").find("attached the printer to out.txt"), std::string::npos);
+  const std::string devices = ok("show devices");
+  EXPECT_NE(devices.find("tape     1 words, next 0; attached to five.tape"), std::string::npos) << devices;
+  EXPECT_NE(devices.find("printer  0 characters printed; attached to out.txt"), std::string::npos) << devices;
+  ok("run");
+  EXPECT_EQ(mon_.machine().printer.output, "00000000000005");
+  // Whole or absent: nothing at out.txt until detach, even though the run printed.
+  EXPECT_FALSE(fs::exists("out.txt"));
+  ok("run");  // the run resets the printer; the file keeps what was printed before
+  EXPECT_EQ(ok("detach printer"), "detached the printer: out.txt written\n");
+  EXPECT_EQ(read_text("out.txt"), "0000000000000500000000000005");
+  EXPECT_EQ(ok("detach tape"), "detached the tape (five.tape): the reader is empty\n");
+  EXPECT_TRUE(mon_.machine().tape.words.empty());
+  EXPECT_NE(ok("show devices").find("(at the end)\n"), std::string::npos);
+  EXPECT_NE(bad("detach printer").find("the printer is not attached to a file"), std::string::npos);
+  EXPECT_NE(bad("attach punch x").find("expected a device (tape, printer or drum)"), std::string::npos);
+  EXPECT_NE(bad("attach -r tape five.tape").find("-r (read only) applies to the drum"), std::string::npos);
+  EXPECT_NE(bad("attach printer no-such-folder/out.txt", Outcome::Failed).find("no-such-folder"), std::string::npos);
+  // What was printed before the attach is not in the file; the session's end commits it.
+  ok("attach tape five.tape");
+  ok("run");
+  {
+    std::ostringstream out, err;
+    Monitor mon(out, err);
+    mon.execute("load echo.img");
+    mon.execute("attach tape five.tape");
+    mon.execute("run");
+    mon.execute("attach printer late.txt");
+    mon.execute("run");
+    EXPECT_FALSE(fs::exists("late.txt"));
+    EXPECT_EQ(mon.end_session(0), 0) << err.str();
+    EXPECT_NE(out.str().find("detached the printer: late.txt written"), std::string::npos) << out.str();
+  }
+  EXPECT_EQ(read_text("late.txt"), "00000000000005");
+}
+
+TEST_F(MonitorTest, AttachDrumIsWrittenBack) {
+  write("seed.drum", "maniac-drum 1\n000040 00000000000007\n");
+  const std::string seed = read_text("seed.drum");
+  // A file that does not exist yet: a blank drum, the file made at detach.
+  EXPECT_EQ(ok("attach drum work.drum"), "a blank drum, written to the new file work.drum at detach\n");
+  EXPECT_NE(ok("show devices").find("attached to work.drum (written back at detach)"), std::string::npos);
+  EXPECT_FALSE(fs::exists("work.drum"));
+  ok("load drum seed.drum");  // what the drum holds at detach is what the file gets
+  EXPECT_EQ(ok("detach drum"), "detached the drum: work.drum written (1 nonzero words)\n");
+  ok("attach drum work.drum");
+  EXPECT_EQ(mon_.machine().drum.words[040], 7);
+  ok("detach drum");
+  // Read only: the file is left as it was, whatever the drum holds at detach.
+  ok("attach -r drum seed.drum");
+  ok("load drum work.drum");
+  mon_.machine().drum.words[1] = 3;
+  EXPECT_EQ(ok("detach all"), "detached the drum (seed.drum, read only: the file is unchanged)\n");
+  EXPECT_EQ(read_text("seed.drum"), seed);
+  EXPECT_NE(bad("attach -r drum none.drum").find("no file none.drum"), std::string::npos);
+  EXPECT_EQ(ok("detach all"), "nothing is attached\n");
+  // The session's end writes an attached drum back.
+  {
+    std::ostringstream out, err;
+    Monitor mon(out, err);
+    mon.execute("attach drum end.drum");
+    mon.machine().drum.words[2] = 5;
+  }
+  EXPECT_NE(read_text("end.drum").find("000002 00000000000005"), std::string::npos) << read_text("end.drum");
+}
+
+// show raster ... png FILE: the same face as a picture, written atomically.
+std::uint32_t big_endian(const std::string& bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+  return v;
+}
+
+// The pixel at a point of a PNG, as 0xRRGGBB (read back with cairo).
+std::uint32_t pixel(const std::string& path, PixelPoint p) {
+  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
+  EXPECT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  cairo_surface_flush(s);
+  const unsigned char* row = cairo_image_surface_get_data(s) + p.y * cairo_image_surface_get_stride(s);
+  std::uint32_t v = 0;
+  std::memcpy(&v, row + 4 * p.x, 4);
+  cairo_surface_destroy(s);
+  return v & 0xffffff;
+}
+
+TEST_F(MonitorTest, ShowRasterAsAPicture) {
+  ok("load " + kDir + "/sum.img");
+  EXPECT_EQ(ok("show raster 39 png tube.png"), "drew the raster (32 x 32 spots) in tube.png\n");
+  const std::string png = read_text("tube.png");
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_EQ(png.substr(12, 4), "IHDR");
+  EXPECT_EQ(big_endian(png, 16), static_cast<std::uint32_t>(raster_png_size().width));
+  EXPECT_EQ(big_endian(png, 20), static_cast<std::uint32_t>(raster_png_size().height));
+  EXPECT_GE(raster_png_size().width, 32 * 8);
+  // Tube 39: word 0100 holds 5 (lit), 0101 sum's 0 (dark).
+  ASSERT_EQ(mon_.machine().memory[0101], 0);
+  EXPECT_NE(pixel("tube.png", raster_png_spot(0100)), pixel("tube.png", raster_png_spot(0101)));
+  EXPECT_EQ(pixel("tube.png", raster_png_spot(0101)), pixel("tube.png", raster_png_spot(0777)));  // both 0
+  // The read-around record: a word the program reads (x, 0103) is disturbed, one it never touches is not.
+  EXPECT_NE(bad("show raster png ra.png").find("read-around accounting is off"), std::string::npos);
+  EXPECT_FALSE(fs::exists("ra.png"));
+  ok("set readaround count");
+  ok("run");
+  ok("show raster png ra.png");
+  const std::optional<RasterFace> face = raster_face(mon_.machine(), std::nullopt);
+  ASSERT_TRUE(face);
+  const auto* begin = face->spot.begin();
+  const auto disturbed = std::find_if(begin, face->spot.end(), [](double v) { return v > 0; });
+  const auto quiet = std::find(begin, face->spot.end(), 0.0);
+  ASSERT_NE(disturbed, face->spot.end());
+  ASSERT_NE(quiet, face->spot.end());
+  EXPECT_NE(pixel("ra.png", raster_png_spot(static_cast<unsigned>(disturbed - begin))),
+            pixel("ra.png", raster_png_spot(static_cast<unsigned>(quiet - begin))));
+  // An unwritable target leaves nothing behind.
+  EXPECT_NE(bad("show raster png no-such-folder/ra.png", Outcome::Failed).find("no-such-folder"), std::string::npos);
+  EXPECT_FALSE(fs::exists("no-such-folder"));
 }
 
 TEST_F(MonitorTest, LimitsTraceAndReports) {

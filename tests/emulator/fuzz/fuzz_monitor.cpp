@@ -35,7 +35,7 @@ bool touches_host(std::string_view command) {
   command.remove_prefix(start);
   std::string_view word = command.substr(0, command.find_first_of(" \t/"));
   const std::string_view name = Monitor::command_named(word);
-  for (const char* host : {"load", "save", "restore", "trace", "do", "throttle"})
+  for (const char* host : {"load", "save", "restore", "trace", "do", "throttle", "attach", "detach"})
     if (name == host) return true;
   const std::string text = lower(command);
   if (name == "set") return text.find("throttle") != std::string::npos || text.find('/') != std::string::npos;
