@@ -89,7 +89,8 @@ int main(int argc, char** argv) {
       "Exit codes, the same for every command: 0 success; 1 bad input (a located error: file:line:col) or an "
       "output that cannot be written; 2 a usage error (the command line); 130 interrupted (Ctrl-C, SIGTERM). "
       "`maniac run` also stops with its own codes (20 order limit, 21 time limit, ...: docs/machine.md). "
-      "Options are spelt alike: -o/--out an output, -j jobs, -q/--quiet less printing.");
+      "Options are spelt alike: -o/--out an output, -j jobs, -q/--quiet less printing. `maniac COMMAND --help` "
+      "gives each command's options and an example.");
   maniac::register_machine_commands(app);
   maniac::register_assembler_commands(app);
   maniac::register_sim_commands(app);
@@ -102,6 +103,8 @@ int main(int argc, char** argv) {
   maniac::register_stability_commands(*bench);
   maniac::register_speed_commands(*bench);
   add_examples(app);
+  // maniac's own, after the commands took the footer above as theirs.
+  app.footer(app.get_footer() + "\nExample: maniac reproduce --out out   (the report of every program: out/report.html)");
   if (unknown_command(app, argc, argv)) return maniac::kExitUsage;
   try {
     app.parse(argc, argv);
