@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "emulator/console/monitor.hpp"
@@ -46,6 +47,12 @@ char** complete(const char* text, int start, int) {
     const std::string_view named = Monitor::command_named(command);
     if (named == "load" || named == "save" || named == "restore" || named == "trace" || named == "attach" || named == "do") {
       rl_attempted_completion_over = 0;  // and file names
+      // After the device or kind (attach tape |, load image |) only a file name can come.
+      std::istringstream words(line);
+      std::string word;
+      int before = 0;
+      while (words >> word) ++before;
+      if (before >= 2 && word != "-r" && (named == "attach" || named == "load" || named == "save")) completion_words.clear();
       if (completion_words.empty()) return nullptr;
     }
   }

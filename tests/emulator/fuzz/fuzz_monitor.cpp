@@ -39,6 +39,7 @@ bool touches_host(std::string_view command) {
     if (name == host) return true;
   const std::string text = lower(command);
   if (name == "set") return text.find("throttle") != std::string::npos || text.find('/') != std::string::npos;
+  if (name == "show" || name == "registers") return text.find("png") != std::string::npos;  // show raster ... png FILE writes a file
   return false;
 }
 
