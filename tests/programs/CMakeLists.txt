@@ -25,3 +25,7 @@ target_link_libraries(metropolis_program_tests PRIVATE maniac_programs)
 # `maniac printout`'s decoder on real runs of the programs, against their models.
 maniac_test(printout_program_tests printout_test.cpp)
 target_link_libraries(printout_program_tests PRIVATE maniac_programs)
+
+# `maniac printout` refuses a Jacobian printout without --points (its dump is unmarked) and reads it with them.
+add_test(NAME programs.printout_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/printout_cli_test.sh $<TARGET_FILE:maniac>)
+set_tests_properties(programs.printout_cli PROPERTIES ENVIRONMENT "MANIAC_HOME=${PROJECT_SOURCE_DIR}")
