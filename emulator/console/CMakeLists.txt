@@ -4,11 +4,15 @@
 # (maniac_emulator) links neither CLI11 nor readline.
 add_library(maniac_console STATIC
   monitor.cpp
+  monitor_attach.cpp
   monitor_commands.cpp
   monitor_parse.cpp
   monitor_points.cpp
   monitor_readline.cpp
   raster.cpp
+  raster_png.cpp
   run_watch.cpp
 )
-target_link_libraries(maniac_console PUBLIC maniac_emulator ${READLINE_LIBRARY})
+# cairo only for `show raster ... png FILE` (raster_png.cpp): the same library the
+# report's pictures use, not the report's canvas (emulator/ links nothing of sim/).
+target_link_libraries(maniac_console PUBLIC maniac_emulator ${READLINE_LIBRARY} PkgConfig::CAIRO)
