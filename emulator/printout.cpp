@@ -7,6 +7,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "emulator/files/text_lines.hpp"
+
 namespace maniac {
 
 namespace {
@@ -41,19 +43,6 @@ bool parse_int(const std::string& s, int& out) {
   const char* end = s.data() + s.size();
   const auto r = std::from_chars(s.data() + (s.size() > 1 && s[0] == '+' ? 1 : 0), end, out);
   return r.ec == std::errc() && r.ptr == end;
-}
-
-// 14 octal digits, as PRW prints a word.
-bool octal_word(const std::string& t, Word& out) {
-  if (t.size() != 14) return false;
-  std::uint64_t v = 0;
-  for (char c : t) {
-    if (c < '0' || c > '7') return false;
-    v = v * 8 + static_cast<std::uint64_t>(c - '0');
-  }
-  if (v > kWordMask) return false;
-  out = from_bits(v);
-  return true;
 }
 
 const char* role_name(PrintoutShape::Role r) {
@@ -100,7 +89,7 @@ PrintoutShape read_printout_shape(const std::string& text) {
   else return fail(w[0].column, fmt::format("'{}' is no role of a printout line", w[0].text));
   if (w.size() < 2) return fail(static_cast<int>(body.size()), "a printout declaration names its line's tag (or - for none)");
   Word dummy = 0;
-  if (w[1].text != "-" && (w[1].text.find(':') != std::string::npos || octal_word(w[1].text, dummy)))
+  if (w[1].text != "-" && (w[1].text.find(':') != std::string::npos || parse_octal_word(w[1].text, dummy)))
     return fail(w[1].column, fmt::format("'{}' cannot be a tag: a tag is a word that is not a printed word", w[1].text));
   if (w[1].text != "-") s.tag = w[1].text;
   std::size_t i = 2;
@@ -173,7 +162,7 @@ DecodedPrintout decode_printout(const std::vector<PrintoutShape>& shapes, const 
       const std::vector<Token> w = words_of(lines[--dump_from]);
       Word x = 0;
       if (w.empty()) continue;
-      if (!octal_word(w[0].text, x))
+      if (!parse_octal_word(w[0].text, x))
         throw InputError({file, static_cast<int>(dump_from) + 1, w[0].column + 1},
                          fmt::format("the last {} lines should be the dump, but this one has the tag '{}'", unmarked_dump_rows, w[0].text));
       --left;
@@ -189,7 +178,7 @@ DecodedPrintout decode_printout(const std::vector<PrintoutShape>& shapes, const 
     row.line = lineno;
     for (std::size_t k = 0; k < s.fields.size(); ++k) {
       Word word = 0;
-      if (!octal_word(w[from + k].text, word))
+      if (!parse_octal_word(w[from + k].text, word))
         throw InputError({file, lineno, w[from + k].column + 1}, fmt::format("'{}' is not a printed word", w[from + k].text),
                          "14 octal digits");
       row.values.push_back(std::ldexp(to_fraction(word), s.fields[k].scale));
@@ -206,7 +195,7 @@ DecodedPrintout decode_printout(const std::vector<PrintoutShape>& shapes, const 
     const std::vector<Token> w = words_of(lines[i]);
     if (w.empty()) continue;
     Word first = 0;
-    const bool tagged = !octal_word(w[0].text, first);
+    const bool tagged = !parse_octal_word(w[0].text, first);
     if (!tagged) {
       int shape = -1;
       if (i >= dump_from) shape = unmarked;

@@ -35,13 +35,8 @@ std::string describe_overflows(const Machine& m, std::size_t most) {
 std::vector<Section> sections_of(const std::vector<Symbol>& symbols) {
   std::vector<Section> out;
   for (const auto& s : symbols)
-    if ((s.name.starts_with("sec_") || s.name.starts_with("sec.")) && s.value < kMemoryWords)
-      out.push_back({s.name.substr(4), s.value});
+    if (s.name.starts_with("sec_") && s.value < kMemoryWords) out.push_back({s.name.substr(4), s.value});
   std::stable_sort(out.begin(), out.end(), [](const Section& a, const Section& b) { return a.first_word < b.first_word; });
-  // A program may name a section both ways; the first name at an address counts.
-  out.erase(std::unique(out.begin(), out.end(),
-                        [](const Section& a, const Section& b) { return a.first_word == b.first_word && a.name == b.name; }),
-            out.end());
   return out;
 }
 

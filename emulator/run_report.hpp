@@ -1,7 +1,7 @@
 // What a run prints when it stops: why, where, how many orders, how much
 // machine time, and where the time went (by order class and by program
-// section). Sections are the image's symbols named "sec_NAME" (a label the
-// assembler takes) or "sec.NAME": each runs from its address to the next one's.
+// section). Sections are the image's symbols named "sec_NAME" (labels in the
+// source): each runs from its address to the next one's.
 #pragma once
 
 #include <string>

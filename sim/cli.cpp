@@ -171,10 +171,9 @@ void register_sim_commands(CLI::App& app) {
   native->add_option("--checkpoint-every", opts->checkpoint_every, "Cycles between checkpoints")->check(CLI::Range(1, 10000000));
   native->add_option("--resume", opts->resume, "Go on from a checkpoint (--cycles: the whole run's, default as saved)");
   native->add_option("--save-state", opts->save_state, "Save the run when it ends, as a checkpoint");
-  native->add_option("--snapshots", opts->snapshots,
-                     "Write every point's position and velocity to DIR every --snapshot-every cycles and at the end: "
-                     "DIR/SCENE.csv (all snapshots, a cycle column), DIR/SCENE_CCCCCC.vtp and DIR/SCENE.pvd (ParaView)");
-  native->add_option("--snapshot-every", opts->snapshot_every, "Cycles between snapshots (default 10)")->check(CLI::Range(1, 10000000));
+  sim::add_snapshot_options(native, opts->snapshots, opts->snapshot_every, 10000000,
+                            "Write every point's position and velocity to DIR every --snapshot-every cycles and at the end: "
+                            "DIR/SCENE.csv (all snapshots, a cycle column), DIR/SCENE_CCCCCC.vtp and DIR/SCENE.pvd (ParaView)");
   native->add_flag("-q,--quiet", opts->quiet, "Do not print the per-cycle table");
   native->add_flag("--plan", opts->plan, "Print the stages the scene's stepping plan runs");
   native->footer("Example: maniac native --scene problem1 --set time.dt=0.03125 --snapshots snap --snapshot-every 10 -q");

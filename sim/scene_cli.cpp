@@ -19,6 +19,11 @@ void add_set_option(CLI::App* cmd, std::vector<std::string>& sets) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
+void add_snapshot_options(CLI::App* cmd, std::string& dir, int& every, int most, const std::string& files) {
+  cmd->add_option("--snapshots", dir, files);
+  cmd->add_option("--snapshot-every", every, "Cycles between snapshots (default 10)")->check(CLI::Range(1, most));
+}
+
 void register_scene_command(CLI::App& app) {
   struct Options {
     std::string scene;

@@ -145,7 +145,7 @@ std::string Symbols::name_of(std::uint32_t address) const {
   const Symbol* best = nullptr;
   for (const auto& s : symbols_) {
     if (s.value > address || address - s.value > 077) continue;
-    auto section = [](const Symbol& t) { return t.name.starts_with("sec_") || t.name.starts_with("sec."); };
+    auto section = [](const Symbol& t) { return t.name.starts_with("sec_"); };
     if (best == nullptr || s.value > best->value || (s.value == best->value && !section(s) && section(*best)))
       best = &s;
   }

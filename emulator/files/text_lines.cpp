@@ -114,4 +114,16 @@ void TextFile::expect_fields(const TextLine& line, size_t count, const char* sha
 std::string octal(std::uint64_t v, int digits) { return fmt::format("{:0{}o}", v, digits); }
 std::string octal_word(Word w) { return octal(bits(w), 14); }
 
+bool parse_octal_word(std::string_view text, Word& out) {
+  if (text.size() != 14) return false;
+  std::uint64_t v = 0;
+  for (char c : text) {
+    if (c < '0' || c > '7') return false;
+    v = v * 8 + static_cast<std::uint64_t>(c - '0');
+  }
+  if (v > kWordMask) return false;
+  out = from_bits(v);
+  return true;
+}
+
 }  // namespace maniac

@@ -59,6 +59,10 @@ class TextFile {
 };
 
 std::string octal_word(Word w);  // exactly 14 octal digits
+// The inverse, for a printout's words (PRW prints exactly 14 octal digits):
+// false, `out` untouched, for any other length, a non-octal digit or a value
+// of more than 40 bits.
+bool parse_octal_word(std::string_view text, Word& out);
 std::string octal(std::uint64_t v, int digits);
 
 }  // namespace maniac

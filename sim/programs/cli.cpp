@@ -58,8 +58,7 @@ std::vector<const HistoricalProgram*> programs_for(const Scene& scene, const std
     return {&p};
   }
   std::vector<const HistoricalProgram*> out;
-  for (const HistoricalProgram* p : historical_programs()) {
-    if (p->info().method != scene.method) continue;
+  for (const HistoricalProgram* p : programs_of(scene.method)) {
     try {
       p->check(scene);
       out.push_back(p);
@@ -183,10 +182,9 @@ void register_program_commands(CLI::App& app) {
     cmd->add_option("--cycles", o->cycles, "Cycles (default: the scene's)")->check(CLI::Range(0, 1000000));
     cmd->add_option("--write-trace", o->write_trace, "Write the golden trace of the run (the first program's, first profile's) to FILE");
     cmd->add_option("--check-trace", o->check_trace, "Compare the run (the first program's, first profile's) with a golden trace; exit 4 if it differs");
-    cmd->add_option("--snapshots", o->snapshots,
-                    "Write the points as the machine holds them to DIR every --snapshot-every cycles and at the end, a series a run: "
-                    "DIR/SCENE-PROGRAM-PROFILE.csv, _CCCCCC.vtp and .pvd (ParaView)");
-    cmd->add_option("--snapshot-every", o->every, "Cycles between snapshots (default 10)")->check(CLI::Range(1, 1000000));
+    add_snapshot_options(cmd, o->snapshots, o->every, 1000000,
+                         "Write the points as the machine holds them to DIR every --snapshot-every cycles and at the end, a series a run: "
+                         "DIR/SCENE-PROGRAM-PROFILE.csv, _CCCCCC.vtp and .pvd (ParaView)");
     cmd->add_flag("-q,--quiet", o->quiet, "Only the summaries, not every cycle");
     cmd->footer("Exit: 0 the words match; 1 bad input or an output that cannot be written; 2 usage; 3 a run stopped early;\n"
                   "4 words (or the trace) differ.\n"

@@ -34,7 +34,7 @@ struct ProgramComparison {
   std::string profile;
   std::vector<CycleComparison> cycles;
   Breakdown breakdown;                 // the whole run
-  std::vector<SectionTime> sections;   // by the program's "sec." symbols
+  std::vector<SectionTime> sections;   // by the program's sec_NAME labels
   std::size_t williams_words = 0;      // words of the image used
   std::size_t drum_words = 0;          // drum words the program uses
   std::uint64_t read_around_failures = 0;

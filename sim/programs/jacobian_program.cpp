@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "emulator/files/atomic_file.hpp"
+#include "emulator/files/text_lines.hpp"
 #include "emulator/profile.hpp"
 #include "emulator/read_around.hpp"
 #include "emulator/run_report.hpp"
@@ -52,12 +53,12 @@ JacobianPrintout parse_jacobian_printout(const std::string& text, int points) {
     ls >> a >> b >> extra;
     if (a.empty()) continue;
     Word wa = 0, wb = 0;
-    if ((a == "T" || a == "P") && octal_word(b, wb)) {
+    if ((a == "T" || a == "P") && parse_octal_word(b, wb)) {
       out.stop = a[0];
       out.stop_cycle = wb;
       continue;
     }
-    if (!extra.empty() || !octal_word(a, wa) || !octal_word(b, wb))
+    if (!extra.empty() || !parse_octal_word(a, wa) || !parse_octal_word(b, wb))
       throw std::runtime_error(fmt::format("the Jacobian printout has a line it cannot read: '{}'", line));
     pairs.emplace_back(wa, wb);
   }
@@ -226,7 +227,11 @@ class JacobianProgram final : public HistoricalProgram {
   const ProgramInfo& info() const override {
     static const ProgramInfo i{"jacobian", "Jacobian (mesh) method", "jacobian.mas", Method::Jacobian, 2.0,
                                "LA-1557 (Ulam and Pasta 1953)", {"jacobian"},
-                               0.05, ""};  // 117,000 orders a cycle (traces/jacobian.trace)
+                               0.05, "",  // 117,000 orders a cycle (traces/jacobian.trace)
+                               {"the Jacobian program's points and mesh (40-bit model = emulator)", "points and mesh",
+                                "The Jacobian method's pictures are the positions of its native 40-bit model after each sweep (the emulator's "
+                                "words equal the model's, 0 differing, table below); its mesh is sim/jacobian's, the cells of four lattice "
+                                "neighbours plus the cells closed by the mirror walls' images (drawn clipped to the vessel)."}};
     return i;
   }
   void check(const Scene& scene) const override { (void)jacobian_layout(scene, scene.cycles); }

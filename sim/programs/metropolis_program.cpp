@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "emulator/files/input_error.hpp"
+#include "emulator/files/text_lines.hpp"
 #include "emulator/profile.hpp"
 #include "emulator/run_report.hpp"
 #include "sim/programs/metropolis40.hpp"
@@ -29,11 +30,9 @@ std::vector<Word> printed_words(const std::string& text) {
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    std::uint64_t v = 0;
-    bool ok = line.size() == 14;
-    for (char c : line) ok = ok && c >= '0' && c <= '7', v = v * 8 + static_cast<std::uint64_t>(c - '0');
-    if (!ok || v > kWordMask) throw std::runtime_error(fmt::format("the Metropolis printout has a line it cannot read: '{}'", line));
-    out.push_back(from_bits(v));
+    Word w = 0;
+    if (!parse_octal_word(line, w)) throw std::runtime_error(fmt::format("the Metropolis printout has a line it cannot read: '{}'", line));
+    out.push_back(w);
   }
   return out;
 }
@@ -51,7 +50,8 @@ class MetropolisProgram final : public HistoricalProgram {
     static const ProgramInfo i{"metropolis", "Metropolis et al., rigid disks", "metropolis.mas", Method::Metropolis, 3.0,
                                "Metropolis, Rosenbluth, Rosenbluth, Teller and Teller, J. Chem. Phys. 21, 1087 (1953)",
                                {"metropolis"},
-                               0.18, ""};  // about 0.42 million orders a cycle against 2.4
+                               0.18, "",  // about 0.42 million orders a cycle against 2.4
+                               {"the neighbour program's points on the emulated machine", "points coloured by speed", ""}};
     return i;
   }
   void check(const Scene& scene) const override { (void)met40::layout(scene, scene.cycles); }

@@ -11,6 +11,7 @@
 #include "asm/assembler.hpp"
 #include "emulator/files/input_error.hpp"
 #include "emulator/files/atomic_file.hpp"
+#include "emulator/files/text_lines.hpp"
 #include "emulator/orders.hpp"
 #include "emulator/profile.hpp"
 #include "sim/fixed40.hpp"
@@ -189,7 +190,7 @@ NeighbourPrintout parse_neighbour_printout(const std::string& text) {
   int lineno = 0;
   auto word = [&](const std::string& s) {
     Word w = 0;
-    if (!octal_word(s, w)) throw std::runtime_error(fmt::format("printout line {}: '{}' is not 14 octal digits", lineno, s));
+    if (!parse_octal_word(s, w)) throw std::runtime_error(fmt::format("printout line {}: '{}' is not 14 octal digits", lineno, s));
     return w;
   };
   bool in_dump = false;
@@ -276,15 +277,7 @@ ProgramComparison compare_neighbour(const Scene& scene_in, const std::string& pr
   const std::vector<Section> sections = sections_of(program.image.symbols);
 
   for (int c = 0; c <= cycles; ++c) {
-    if (c > 0) {
-      try {
-        model.step();
-      } catch (const Overflow40& e) {
-        ex.stopped = std::string("the 40-bit model stopped: ") + e.what();
-        break;
-      }
-      if (reference) reference->step();
-    }
+    if (c > 0 && !step_models(model, reference.get(), ex.stopped)) break;
     const Stop stop = m.run({});
     if (stop.reason != StopReason::Breakpoint) {
         ex.stopped = fmt::format("the machine stopped in cycle {} (point {}): {}", m.memory[cyc_at],
@@ -382,7 +375,8 @@ class NeighbourProgram final : public HistoricalProgram {
  public:
   const ProgramInfo& info() const override {
     static const ProgramInfo i{"neighbour", "neighbour method, straightforward", "neighbour.mas", Method::Neighbour, 3.0,
-                               "LA-1557 (Ulam and Pasta 1953)", {"problem1", "problem2"}, 1.0, ""};
+                               "LA-1557 (Ulam and Pasta 1953)", {"problem1", "problem2"}, 1.0, "",
+                               {"the neighbour program's points on the emulated machine", "points coloured by speed", ""}};
     return i;
   }
   void check(const Scene& scene) const override {

@@ -14,6 +14,7 @@
 #include "emulator/image.hpp"
 #include "emulator/machine.hpp"
 #include "emulator/run_report.hpp"
+#include "sim/checked40.hpp"
 #include "sim/diagnostics.hpp"
 #include "sim/programs/comparison.hpp"
 #include "sim/programs/program.hpp"
@@ -56,6 +57,22 @@ std::vector<Record> neighbour_records(const NeighbourPrintout& p, const Scene& s
 // the program's need if it is smaller (the IAS profile's 2,048 words cannot
 // hold the candidate lists; the drum's timing is unchanged). `note` says so.
 Profile neighbour_profile(const std::string& name, const Scene& scene, std::string* note = nullptr);
+
+// One cycle of a neighbour program's native models beside the machine's: the
+// 40-bit model (sim/fixed40's or the tight program's), then the double
+// reference when there is one. False, `stopped` saying why, when the 40-bit
+// model overflows: the run ends there.
+template <class Model, class Reference>
+bool step_models(Model& model, Reference* reference, std::string& stopped) {
+  try {
+    model.step();
+  } catch (const Overflow40& e) {
+    stopped = std::string("the 40-bit model stopped: ") + e.what();
+    return false;
+  }
+  if (reference) reference->step();
+  return true;
+}
 
 struct NeighbourExtras {
   // From the end of cycle 0 to the end of the last cycle: the cycles alone,

@@ -211,7 +211,8 @@ class NeighbourTightProgram final : public HistoricalProgram {
                                0.16,  // about 0.39 million orders a cycle against 2.4
                                "ties between equal |dx| + |dy| (rounded to 2^-24 spacings) go to the earlier candidate of the "
                                "point's cycle-0 list, where the double reference breaks them by the present geometry; points "
-                               "closer than a/64 feel the force at a/64 (docs/programs.md)"};
+                               "closer than a/64 feel the force at a/64 (docs/programs.md)",
+                               {"the tight neighbour program's points on the emulated machine", "points coloured by speed", ""}};
     return i;
   }
   void check(const Scene& scene) const override { tight_layout(scene, assemble_tight()); }
@@ -253,15 +254,7 @@ ProgramRun NeighbourTightProgram::run(const Scene& scene, const std::string& pro
   CycleClock clock;
   Breakdown at_cycle0{};
   for (int c = 0; c <= cycles; ++c) {
-    if (c > 0) {
-      try {
-        model.step();
-      } catch (const Overflow40& e) {
-        r.stopped = std::string("the 40-bit model stopped: ") + e.what();
-        break;
-      }
-      if (reference) reference->step();
-    }
+    if (c > 0 && !step_models(model, reference.get(), r.stopped)) break;
     Stop stop = m->run({});
     while (stop.reason == StopReason::Breakpoint && m->control == program.slot("ph2")) {
       if (c > 0) {

@@ -30,10 +30,6 @@ AssembledProgram assemble_program(const std::string& file) {
   const assembly::Assembly a = assembly::assemble(out.file, read_file(out.file));
   if (!a.ok()) throw std::runtime_error(fmt::format("asm/programs/{} does not assemble:\n{}", file, assembly::format_diagnostics(a)));
   out.image = a.image();
-  std::vector<Symbol> sections;
-  for (const Symbol& s : out.image.symbols)
-    if (s.name.starts_with("sec_")) sections.push_back({"sec." + s.name.substr(4), s.value});
-  out.image.symbols.insert(out.image.symbols.end(), sections.begin(), sections.end());
   for (const assembly::SymbolInfo& s : a.program.symbols) {
     const bool label = s.kind == assembly::SymbolInfo::Kind::Label && s.placed && s.section == assembly::Section::Memory;
     const bool equ = s.kind == assembly::SymbolInfo::Kind::Equ && s.state == assembly::SymbolInfo::State::Done;
@@ -95,18 +91,6 @@ void append_loader_block(std::vector<Word>& tape, std::uint32_t address, const s
   tape.push_back(static_cast<Word>(words.size()) * (Word{1} << 20) + address);
   tape.push_back(drum_control);
   tape.insert(tape.end(), words.begin(), words.end());
-}
-
-bool octal_word(const std::string& t, Word& out) {
-  if (t.size() != 14) return false;
-  std::uint64_t v = 0;
-  for (char c : t) {
-    if (c < '0' || c > '7') return false;
-    v = v * 8 + static_cast<std::uint64_t>(c - '0');
-  }
-  if (v > kWordMask) return false;
-  out = from_bits(v);
-  return true;
 }
 
 void check_word(CycleComparison& c, std::vector<std::string>& differing, Word machine, Word model,

@@ -35,7 +35,7 @@ struct MeshCell {
 // C++ never keeps a second copy of an address the source defines.
 struct AssembledProgram {
   std::string file;     // the source's path
-  maniac::Image image;  // each sec_NAME label also given as sec.NAME (the run report's sections)
+  maniac::Image image;  // its sec_NAME labels are the run report's sections
   // Every placed label and every defined equ: a label's control slot is
   // 2 * word + half; an equ's "slot" is 2 * value.
   std::map<std::string, std::uint32_t> slots;
@@ -64,6 +64,12 @@ struct ProgramInfo {
   // Where the program reads the method otherwise than the double reference
   // runs it (empty: nowhere), so its deviation from double is not round-off alone.
   std::string reading;
+  // The report's picture of a run (sim/report/sections_gas.cpp) in the program's own words.
+  struct Picture {
+    std::string title;  // after the scene's name: whose points, and where they were taken
+    std::string shows;  // the caption's "SCENE: SHOWS at cycles ..."
+    std::string note;   // a paragraph under the pictures, where the points come from (empty: none)
+  } picture;
 };
 
 // One of the program's own counts (candidates looked at, trial moves...), a cycle.
@@ -121,6 +127,9 @@ class HistoricalProgram {
 const std::vector<const HistoricalProgram*>& historical_programs();
 // By name; throws InputError listing the names.
 const HistoricalProgram& historical_program(const std::string& name);
+// The programs of a method, in the registry's order (each may still refuse a
+// scene of it: HistoricalProgram::check).
+std::vector<const HistoricalProgram*> programs_of(Method method);
 // The scene's own `program`, else the first registered for its method.
 const HistoricalProgram& program_for(const Scene& scene);
 
@@ -153,9 +162,6 @@ class CycleClock {
 // control word (count << 20 | address), a drum control word (-1: none: the
 // block stays in memory), then the words.
 void append_loader_block(std::vector<Word>& tape, std::uint32_t address, const std::vector<Word>& words, Word drum_control = -1);
-
-// A printout's word: exactly 14 octal digits, as the programs print them.
-bool octal_word(const std::string& text, Word& out);
 
 // Counts one word of the state against the model's, keeping the first few
 // differences named.

@@ -34,14 +34,20 @@ const HistoricalProgram& historical_program(const std::string& name) {
   throw InputError({}, fmt::format("no historical program is named '{}'", name), names());
 }
 
+std::vector<const HistoricalProgram*> programs_of(Method method) {
+  std::vector<const HistoricalProgram*> out;
+  for (const HistoricalProgram* p : historical_programs())
+    if (p->info().method == method) out.push_back(p);
+  return out;
+}
+
 const HistoricalProgram& program_for(const Scene& scene) {
   if (!scene.program.empty()) {
     for (const HistoricalProgram* p : historical_programs())
       if (p->info().name == scene.program) return *p;
     throw InputError({scene.file, 0, 0}, fmt::format("program = \"{}\" names no historical program", scene.program), names());
   }
-  for (const HistoricalProgram* p : historical_programs())
-    if (p->info().method == scene.method) return *p;
+  if (const auto of = programs_of(scene.method); !of.empty()) return *of.front();
   throw InputError({scene.file, 0, 0}, "no historical program runs this scene's method", names());
 }
 

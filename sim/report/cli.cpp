@@ -52,10 +52,9 @@ void register_report_commands(CLI::App& app) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sim::add_set_option(cmd, o->sets);
-  cmd->add_option("--snapshots", o->snapshots,
-                  "Write the points of every run under the first profile to DIR every --snapshot-every cycles and at the end "
-                  "(DIR/SCENE-PROGRAM-PROFILE.csv, _CCCCCC.vtp and .pvd for ParaView)");
-  cmd->add_option("--snapshot-every", o->snapshot_every, "Cycles between snapshots (default 10)")->check(CLI::Range(1, 100000));
+  sim::add_snapshot_options(cmd, o->snapshots, o->snapshot_every, 100000,
+                            "Write the points of every run under the first profile to DIR every --snapshot-every cycles and at the end "
+                            "(DIR/SCENE-PROGRAM-PROFILE.csv, _CCCCCC.vtp and .pvd for ParaView)");
   cmd->footer("Example: maniac reproduce --out out\n"
               "         maniac reproduce --out mine --cycles 20 --profile maniac --scene my.toml --set gas.prominence_height=7 --snapshots snap");
   cmd->callback([o] {

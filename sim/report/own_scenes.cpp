@@ -43,8 +43,7 @@ std::vector<OwnScene> own_scene_runs(const ReportOptions& o, const std::vector<s
       if (other.scene.name == scene.name)
         throw InputError({scene.file, 0, 0}, fmt::format("a second scene named '{}' in the report", scene.name), "--set name=ANOTHER");
     std::vector<std::string> ran, refused;
-    for (const HistoricalProgram* program : historical_programs()) {
-      if (program->info().method != scene.method) continue;
+    for (const HistoricalProgram* program : programs_of(scene.method)) {
       try {
         program->check(scene);
       } catch (const InputError& e) {

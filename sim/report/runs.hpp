@@ -56,7 +56,6 @@ struct Run {
   std::vector<Snapshot> snapshots;  // at the asked cycles (when asked)
   NeighbourChanges changes;         // programs that choose neighbours
   std::vector<sim::Counter> counters;
-  bool jacobian() const { return scene.method == sim::Method::Jacobian; }
   std::string label() const { return fmt::format("{}: {} ({})", pc.program, scene_name, profile); }
   double minutes_per_cycle() const {
     return cycles_counted > 0 ? static_cast<double>(cycles_time) / 60e9 / cycles_counted : kNaN;

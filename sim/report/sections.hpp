@@ -59,6 +59,7 @@ std::vector<Picture> figure1_pictures(const ReportInput& in, const Robustness& r
 void figure1_section(const ReportInput& in, Document& doc, const std::vector<Picture>& pictures, const Robustness& robustness,
                      ReportResult& result);
 // The gas of every scene (its first program's run), the neighbour changes and the deviation from double.
+// tangled_cells: the cells drawn tangled in each scene's panels, for a scene whose program has a mesh only.
 std::vector<Picture> gas_pictures(const ReportInput& in, std::map<std::string, int>& tangled_cells);
 void gas_section(const ReportInput& in, Document& doc, const std::map<std::string, int>& tangled_cells);
 void comparison_section(const ReportInput& in, Document& doc, ReportResult& result);

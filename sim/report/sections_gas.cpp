@@ -205,11 +205,10 @@ std::vector<Picture> gas_pictures(const ReportInput& in, std::map<std::string, i
   std::vector<Picture> out;
   const std::vector<const Run*> shown = scenes_shown(in);
   for (const Run* r : shown) {
-    const std::string title = r->jacobian() ? fmt::format("{}: the Jacobian program's points and mesh (40-bit model = emulator)", r->scene_name)
-                                            : fmt::format("{}: the neighbour program's points on the emulated machine", r->scene_name);
-    GasPicture g = render_gas(r->scene, r->program->mesh(r->scene), r->snapshots, title);
+    const std::vector<MeshCell> mesh = r->program->mesh(r->scene);
+    GasPicture g = render_gas(r->scene, mesh, r->snapshots, fmt::format("{}: {}", r->scene_name, r->program->info().picture.title));
     out.push_back({fmt::format("gas-{}.png", r->scene_name), g.png, g.width, g.height, figure_csv(r->snapshots)});
-    tangled_cells[r->scene_name] = g.tangled_cells;
+    if (!mesh.empty()) tangled_cells[r->scene_name] = g.tangled_cells;
   }
   {
     LinePlot plot;
@@ -269,22 +268,20 @@ void gas_section(const ReportInput& in, Document& doc, const std::map<std::strin
                             "draw apart.",
                             fmt::join(in.snapshot_cycles, ", "), in.profiles.front(),
                             all_mirror ? "all four are mirror walls with a reflecting backstop" : "as each scene file gives them"));
+  std::vector<const HistoricalProgram*> noted;  // each program's note once, in the pictures' order
   for (const Run* r : shown) {
-    std::string caption = fmt::format("{}: points coloured by speed at cycles {}", r->scene_name, fmt::join(in.snapshot_cycles, ", "));
-    if (r->jacobian()) {
-      std::vector<int> cycles;
-      for (const Snapshot& s : r->snapshots) cycles.push_back(s.cycle);
-      const int tangled = tangled_cells.at(r->scene_name);
-      caption = fmt::format("{}: points and mesh at cycles {}; {} cell{} drawn tangled (2J <= 0, filled red) in these panels", r->scene_name,
-                            fmt::join(cycles, ", "), tangled, tangled == 1 ? "" : "s");
-      for (const Snapshot& s : r->snapshots)
-        if (!s.note.empty()) caption += fmt::format("; cycle {} is {}", s.cycle, s.note);
-    }
+    std::vector<int> cycles;  // the panels drawn: fewer than asked when the program ended early
+    for (const Snapshot& s : r->snapshots) cycles.push_back(s.cycle);
+    std::string caption = fmt::format("{}: {} at cycles {}", r->scene_name, r->program->info().picture.shows, fmt::join(cycles, ", "));
+    if (const auto t = tangled_cells.find(r->scene_name); t != tangled_cells.end())
+      caption += fmt::format("; {} cell{} drawn tangled (2J <= 0, filled red) in these panels", t->second, t->second == 1 ? "" : "s");
+    for (const Snapshot& s : r->snapshots)
+      if (!s.note.empty()) caption += fmt::format("; cycle {} is {}", s.cycle, s.note);
     doc.figure(caption, fmt::format("gas-{}.png", r->scene_name));
+    if (std::find(noted.begin(), noted.end(), r->program) == noted.end()) noted.push_back(r->program);
   }
-  doc.paragraph("The Jacobian method's pictures are the positions of its native 40-bit model after each sweep (the emulator's words equal "
-                "the model's, 0 differing, table below); its mesh is sim/jacobian's, the cells of four lattice neighbours plus the cells "
-                "closed by the mirror walls' images (drawn clipped to the vessel).");
+  for (const HistoricalProgram* p : noted)
+    if (!p->info().picture.note.empty()) doc.paragraph(p->info().picture.note);
   doc.heading(3, "Neighbour relations changed per cycle");
   doc.paragraph("For each point, how many of its eight nearest (as the program chose them, wall images included) were not among its eight of "
                 "the cycle before. Boundary points: at cycle 0 one of the eight lattice places around the point holds no point (the place "

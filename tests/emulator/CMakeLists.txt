@@ -31,6 +31,9 @@ target_link_libraries(atomic_file_tests PRIVATE maniac_files)
 # emulator/files/outputs: outputs checked first, written together, a report folder replaced whole; the one reader.
 maniac_test(outputs_tests files/outputs_test.cpp)
 target_link_libraries(outputs_tests PRIVATE maniac_files)
+# emulator/files/text_lines: a printout's 14-digit word read back.
+maniac_test(text_lines_tests files/text_lines_test.cpp)
+target_link_libraries(text_lines_tests PRIVATE maniac_files)
 
 # `maniac run --checkpoint-every`: killed with SIGKILL and resumed; cut and damaged checkpoints.
 maniac_test(run_checkpoint_tests checkpoint_test.cpp)

@@ -8,6 +8,19 @@
 namespace maniac::test {
 namespace {
 
+TEST(RunReport, SectionsAreTheSecUnderscoreLabelsOnly) {
+  // One spelling (docs/assembly.md, "Program sections"): a `sec.NAME` symbol
+  // (the 1953 programs' images once carried one beside each label) is an
+  // ordinary symbol and opens no section; nor does a symbol past memory.
+  const std::vector<Symbol> symbols = {{"sec_main", 0}, {"loop", 3}, {"sec.old", 020}, {"sec_data", 040}, {"sec_far", 02000}};
+  const std::vector<Section> sections = sections_of(symbols);
+  ASSERT_EQ(sections.size(), 2u);
+  EXPECT_EQ(sections[0].name, "main");
+  EXPECT_EQ(sections[0].first_word, 0u);
+  EXPECT_EQ(sections[1].name, "data");
+  EXPECT_EQ(sections[1].first_word, 040u);
+}
+
 TEST(Machine, StartingAtARightOrderFetchesItsWord) {
   // 0: LOAD 1 | HALT, entered at the right order.
   auto m = machine();

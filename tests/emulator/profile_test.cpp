@@ -7,19 +7,10 @@
 #include <algorithm>
 
 #include "emulator/files/atomic_file.hpp"
-#include "emulator/files/input_error.hpp"
+#include "tests/emulator/profile_error.hpp"
 
 namespace maniac {
 namespace {
-
-std::string error_of(const std::string& text) {
-  try {
-    parse_profile("p.toml", text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 TEST(Profile, EveryShippedProfileLoadsWithProvenance) {
   const auto names = available_profiles();
@@ -47,18 +38,18 @@ TEST(Profile, EveryShippedProfileLoadsWithProvenance) {
 TEST(Profile, RefusesBadFilesWithTheirLocation) {
   const std::string good = read_file(profile_directory() + "/ias.toml");
   const auto lines = std::count(good.begin(), good.end(), '\n');
-  EXPECT_EQ(error_of(good + "\n[extra]\nx = 1\n"),
+  EXPECT_EQ(test::profile_error(good + "\n[extra]\nx = 1\n"),
             "p.toml:" + std::to_string(lines + 2) + ":1: error: unknown key 'extra' (expected name, title, [time], [memory], [drum] or [semantics])");
   std::string misspelt = good;
   misspelt.replace(misspelt.find("multiply ="), 10, "multipli =");
-  EXPECT_NE(error_of(misspelt).find("unknown key 'time.multipli'"), std::string::npos) << error_of(misspelt);
+  EXPECT_NE(test::profile_error(misspelt).find("unknown key 'time.multipli'"), std::string::npos) << test::profile_error(misspelt);
   std::string unlabelled = good;
   unlabelled.replace(unlabelled.find("\"sourced\""), 9, "\"guessed\"");
-  EXPECT_NE(error_of(unlabelled).find("bad provenance"), std::string::npos) << error_of(unlabelled);
+  EXPECT_NE(test::profile_error(unlabelled).find("bad provenance"), std::string::npos) << test::profile_error(unlabelled);
   // toml++ 3.3 has undefined behaviour on some non-ASCII text (found by fuzz_machine_files).
-  EXPECT_EQ(error_of("name = \"\xd0\x9f\"\n"), "p.toml:1:9: error: character 0xd0 (expected ASCII text)");
-  EXPECT_EQ(error_of("name = [\n"), error_of("name = [\n"));
-  EXPECT_NE(error_of("name = [\n").find("p.toml:"), std::string::npos);
+  EXPECT_EQ(test::profile_error("name = \"\xd0\x9f\"\n"), "p.toml:1:9: error: character 0xd0 (expected ASCII text)");
+  EXPECT_EQ(test::profile_error("name = [\n"), test::profile_error("name = [\n"));
+  EXPECT_NE(test::profile_error("name = [\n").find("p.toml:"), std::string::npos);
 }
 
 }  // namespace

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "emulator/files/atomic_file.hpp"
-#include "emulator/files/input_error.hpp"
 #include "tests/emulator/machine_fixture.hpp"
+#include "tests/emulator/profile_error.hpp"
 
 namespace maniac::test {
 namespace {
@@ -14,15 +14,6 @@ Profile with(void (*choose)(Semantics&)) {
   Profile p = ias();
   choose(p.semantics);
   return p;
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    parse_profile("p.toml", text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 // One order at word 0 (left), operand at 0100; returns the machine after it.
@@ -49,17 +40,17 @@ TEST(Semantics, ABadChoiceIsRefusedWithItsLocationAndTheChoices) {
   const std::string good = read_file(profile_directory() + "/ias.toml");
   std::string bad = good;
   bad.replace(bad.find("value = \"round\""), 15, "value = \"floor\"");
-  EXPECT_NE(error_of(bad).find("'semantics.multiply' = \"floor\" is not a choice of the model (expected \"round\" or \"truncate\")"),
-            std::string::npos) << error_of(bad);
-  EXPECT_EQ(error_of(bad).rfind("p.toml:", 0), 0u) << error_of(bad);
+  EXPECT_NE(profile_error(bad).find("'semantics.multiply' = \"floor\" is not a choice of the model (expected \"round\" or \"truncate\")"),
+            std::string::npos) << profile_error(bad);
+  EXPECT_EQ(profile_error(bad).rfind("p.toml:", 0), 0u) << profile_error(bad);
   std::string layout = good;
   layout.replace(layout.find("\"operation-first\""), 17, "\"address-first\"");
-  EXPECT_NE(error_of(layout).find("does not run"), std::string::npos) << error_of(layout);
+  EXPECT_NE(profile_error(layout).find("does not run"), std::string::npos) << profile_error(layout);
   std::string missing = good.substr(0, good.find("[semantics]"));
-  EXPECT_NE(error_of(missing).find("missing key 'semantics.multiply'"), std::string::npos) << error_of(missing);
+  EXPECT_NE(profile_error(missing).find("missing key 'semantics.multiply'"), std::string::npos) << profile_error(missing);
   std::string number = good;
   number.replace(number.find("value = \"20-left\""), 17, "value = 20");
-  EXPECT_NE(error_of(number).find("'semantics.shifts.value' is not a string"), std::string::npos) << error_of(number);
+  EXPECT_NE(profile_error(number).find("'semantics.shifts.value' is not a string"), std::string::npos) << profile_error(number);
 }
 
 // P&C order 11: "adding one to digit 40, and effecting the resulting carries";

@@ -322,26 +322,8 @@ case_reproduce_file_size_limit_keeps_the_old_report() {  # a full disk left the 
 
 case_lists_that_cannot_fit_are_refused() {  # D9: a bare std::bad_alloc
   ulimit -v 4000000  # 4 GB: the lattice of 10^7 points fits, its candidate lists (40 GB) do not
-  cat > big.toml <<'EOF2'
-[vessel]
-left = -8.0
-right = 8.0
-bottom = -8.0
-top = 8.0
-[walls]
-left = "periodic"
-right = "periodic"
-bottom = "periodic"
-top = "periodic"
-[gas]
-spacing = 0.00506
-surface = -8.0
-top = 8.0
-prominence_height = 0.0
-points = 0
-[neighbours]
-candidates = 1000
-EOF2
-  run 1 "$maniac" native --scene big.toml --cycles 0 --quiet
-  stderr_is "big.toml:18:14: error: 9998244 points with 1000 candidates each need at least 38.4 GiB for their lists, more than the 3.8 GiB this process may take (expected fewer points (a larger gas.spacing) or fewer candidates)"
+  # The lattice checks' periodic box, its spacing made fine enough for 10^7 points.
+  { cat "$top/tests/sim/periodic_lattice.toml"; printf '[neighbours]\ncandidates = 1000\n'; } > big.toml
+  run 1 "$maniac" native --scene big.toml --set gas.spacing=0.00506 --set gas.points=0 --cycles 0 --quiet
+  stderr_is "big.toml:22:14: error: 9998244 points with 1000 candidates each need at least 38.4 GiB for their lists, more than the 3.8 GiB this process may take (expected fewer points (a larger gas.spacing) or fewer candidates)"
 }

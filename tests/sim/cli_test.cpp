@@ -12,24 +12,12 @@
 #include "emulator/cli.hpp"
 #include "sim/cell_list.hpp"
 #include "sim/scene.hpp"
+#include "tests/sim/in_process.hpp"
 
 namespace maniac {
 namespace {
 
-// Runs `maniac <args>` in-process; returns the exit code.
-int run(std::vector<std::string> args) {
-  CLI::App app{"maniac"};
-  app.require_subcommand(1);
-  register_sim_commands(app);
-  std::vector<const char*> argv{"maniac"};
-  for (const auto& a : args) argv.push_back(a.c_str());
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::ParseError& e) {
-    return e.get_exit_code();
-  }
-  return 0;
-}
+int run(const std::vector<std::string>& args) { return testing::run_in_process(args, {register_sim_commands}); }
 
 int lines_of(const std::string& path) {
   std::ifstream in(path);

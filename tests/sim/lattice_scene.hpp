@@ -1,7 +1,11 @@
 // The known-answer scene of both methods' lattice checks: a perfect 16 x 16
-// lattice (spacing 1, 256 points) filling a periodic box, at rest.
+// lattice (spacing 1, 256 points) filling a periodic box, at rest. The text
+// is tests/sim/periodic_lattice.toml, which the fault catalogue reads too.
 #pragma once
 
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "sim/scene.hpp"
@@ -11,24 +15,12 @@ namespace maniac::sim {
 // method: "neighbour" or "jacobian" (it sets the default diagnostics, so it is
 // part of the text rather than set afterwards).
 inline Scene periodic_lattice_scene(const std::string& method) {
-  return parse_scene("method = \"" + method + R"("
-[vessel]
-left = -8.0
-right = 8.0
-bottom = -8.0
-top = 8.0
-[walls]
-left = "periodic"
-right = "periodic"
-bottom = "periodic"
-top = "periodic"
-[gas]
-surface = -8.0
-top = 8.0
-prominence_height = 0.0
-points = 256
-)",
-                     "lattice.toml");
+  const std::string file = std::string(MANIAC_TEST_DATA) + "/periodic_lattice.toml";
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file);
+  std::ostringstream text;
+  text << "method = \"" << method << "\"\n" << in.rdbuf();
+  return parse_scene(text.str(), "lattice.toml");
 }
 
 }  // namespace maniac::sim

@@ -16,26 +16,15 @@
 #include "sim/programs/program.hpp"
 #include "sim/scene.hpp"
 #include "sim/simulation.hpp"
+#include "tests/sim/in_process.hpp"
 
 namespace maniac {
 namespace {
 
 namespace fs = std::filesystem;
 
-int run(std::vector<std::string> args) {
-  CLI::App app{"maniac"};
-  app.require_subcommand(1);
-  register_sim_commands(app);
-  register_program_commands(app);
-  register_report_commands(app);
-  std::vector<const char*> argv{"maniac"};
-  for (const auto& a : args) argv.push_back(a.c_str());
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::ParseError& e) {
-    return e.get_exit_code();
-  }
-  return 0;
+int run(const std::vector<std::string>& args) {
+  return testing::run_in_process(args, {register_sim_commands, register_program_commands, register_report_commands});
 }
 
 fs::path fresh_dir(const std::string& name) {
