@@ -51,7 +51,7 @@ class MetropolisProgram final : public HistoricalProgram {
                                "Metropolis, Rosenbluth, Rosenbluth, Teller and Teller, J. Chem. Phys. 21, 1087 (1953)",
                                {"metropolis"},
                                0.18, "",  // about 0.42 million orders a cycle against 2.4
-                               {"the neighbour program's points on the emulated machine", "points coloured by speed", ""}};
+                               {"the Metropolis program's disks on the emulated machine", "points coloured by speed", ""}};
     return i;
   }
   void check(const Scene& scene) const override { (void)met40::layout(scene, scene.cycles); }
