@@ -75,6 +75,17 @@ set_source_files_properties(${MANIAC_COMMAND_SOURCES_SIM} PROPERTIES UNITY_GROUP
 target_link_libraries(maniac_commands PUBLIC maniac_accuracy maniac_stability maniac_speed maniac_report maniac_programs
                       maniac_sim maniac_asm maniac_console maniac_emulator CLI11::CLI11)
 
+# The rooms off every run's hot path (files, the assembler, the reports and
+# the accuracy and stability benches, the command lines) build at -O1 in
+# Release: optimising their formatting code at -O3 was a third of a fresh
+# build's compiler time and none of a run's time. The machine, the console
+# (its hooks run at every order under the monitor), the native models, the
+# programs' drivers and the speed bench keep -O3 (docs/performance.md, "The
+# main job as users run it": the report byte-identical, reproduce as fast).
+foreach(cold maniac_files maniac_asm maniac_report maniac_accuracy maniac_stability maniac_commands)
+  target_compile_options(${cold} PRIVATE $<$<CONFIG:Release>:-O1>)
+endforeach()
+
 add_executable(maniac sim/app/main.cpp)
 target_link_libraries(maniac PRIVATE maniac_commands)
 # A sanitized maniac (tests run it: the bad-input catalogue, the stability
