@@ -40,6 +40,19 @@ find_package(Threads REQUIRED)
 # here unless MANIAC_HOME names another copy of the tree.
 set(MANIAC_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
+# Code off every run's hot path (file formats, the monitor's commands, the
+# assembler, the reports and the accuracy and stability benches, the command
+# lines) builds at -O1 in Release: optimising its formatting code at -O3 was
+# a third of a fresh build's compiler time and none of a run's time. The
+# order loop, read-around, the native models, the programs' drivers, the
+# monitor's per-order hooks and the speed bench keep -O3 (docs/performance.md,
+# "The main job as users run it": the report byte-identical, reproduce as
+# fast). Whole rooms: the list below; single sources: maniac_cold(...) in
+# their room's CMakeLists.txt.
+function(maniac_cold)
+  set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
+endfunction()
+
 add_subdirectory(emulator)
 add_subdirectory(asm)
 add_subdirectory(sim)
@@ -75,13 +88,6 @@ set_source_files_properties(${MANIAC_COMMAND_SOURCES_SIM} PROPERTIES UNITY_GROUP
 target_link_libraries(maniac_commands PUBLIC maniac_accuracy maniac_stability maniac_speed maniac_report maniac_programs
                       maniac_sim maniac_asm maniac_console maniac_emulator CLI11::CLI11)
 
-# The rooms off every run's hot path (files, the assembler, the reports and
-# the accuracy and stability benches, the command lines) build at -O1 in
-# Release: optimising their formatting code at -O3 was a third of a fresh
-# build's compiler time and none of a run's time. The machine, the console
-# (its hooks run at every order under the monitor), the native models, the
-# programs' drivers and the speed bench keep -O3 (docs/performance.md, "The
-# main job as users run it": the report byte-identical, reproduce as fast).
 foreach(cold maniac_files maniac_asm maniac_report maniac_accuracy maniac_stability maniac_commands)
   target_compile_options(${cold} PRIVATE $<$<CONFIG:Release>:-O1>)
 endforeach()

@@ -17,6 +17,7 @@ add_library(maniac_emulator STATIC
 )
 target_include_directories(maniac_emulator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(maniac_emulator PUBLIC maniac_files)
+maniac_cold(image.cpp printout.cpp profile.cpp sensitivity.cpp state.cpp run_report.cpp)
 
 add_subdirectory(files)
 add_subdirectory(console)

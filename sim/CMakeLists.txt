@@ -23,6 +23,7 @@ add_library(maniac_sim STATIC
 )
 target_include_directories(maniac_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(maniac_sim PUBLIC maniac_emulator Threads::Threads)
+maniac_cold(scene.cpp scene_keys.cpp snapshots.cpp checkpoint.cpp checkpoint_fields.cpp)
 
 # Each feature's cost per cycle, on and off (Google Benchmark).
 if(MANIAC_BENCHMARKS)

@@ -16,3 +16,4 @@ add_library(maniac_console STATIC
 # cairo only for `show raster ... png FILE` (raster_png.cpp): the same library the
 # report's pictures use, not the report's canvas (emulator/ links nothing of sim/).
 target_link_libraries(maniac_console PUBLIC maniac_emulator ${READLINE_LIBRARY} PkgConfig::CAIRO)
+maniac_cold(monitor_commands.cpp monitor_parse.cpp monitor_attach.cpp raster.cpp raster_png.cpp)

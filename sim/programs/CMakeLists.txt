@@ -7,6 +7,7 @@ add_library(maniac_programs STATIC
 )
 target_include_directories(maniac_programs PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(maniac_programs PUBLIC maniac_sim maniac_asm maniac_emulator)
+maniac_cold(comparison.cpp registry.cpp)
 target_sources(maniac_programs PRIVATE neighbour_program.cpp)
 target_sources(maniac_programs PRIVATE trace.cpp)
 target_sources(maniac_programs PRIVATE tight40.cpp neighbour_tight_program.cpp)
