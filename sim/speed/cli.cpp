@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "emulator/cli.hpp"
 #include "emulator/run_report.hpp"
+#include "sim/scene_cli.hpp"
 #include "sim/speed/speed.hpp"
 
 namespace maniac {
@@ -16,6 +19,7 @@ using namespace maniac::sim;
 
 struct Options {
   std::string scene = "problem1", profile = "maniac";
+  std::vector<std::string> sets;  // --set KEY=VALUE on the scene
   int cycles = -1;
   int repeat = 3;
   bool emulator_only = false;
@@ -45,7 +49,7 @@ void print_split(const Machine& m, const NeighbourSetup& s) {
 }
 
 void bench_speed(const Options& o) {
-  const Scene scene = load_scene(resolve_scene_path(o.scene));
+  const Scene scene = load_scene(resolve_scene_path(o.scene), o.sets);
   const NeighbourSetup setup = neighbour_setup(scene, o.profile, o.cycles);
   fmt::print("neighbour program, scene {}, profile {}, {} cycles; fastest of {} runs each\n", scene.name, setup.profile.name,
              setup.cycles, o.repeat);
@@ -108,6 +112,7 @@ void register_speed_commands(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand(
       "speed", "The neighbour program on the emulator against the native 40-bit model, and the instrumented loop against the fast one");
   cmd->add_option("--scene", o->scene, "Scene file, or the name of one in sim/scenes (default problem1)");
+  add_set_option(cmd, o->sets);
   cmd->add_option("--profile", o->profile, "Machine profile (default maniac)");
   cmd->add_option("--cycles", o->cycles, "Cycles (default: the scene's)")->check(CLI::Range(0, 100000));
   cmd->add_option("--repeat", o->repeat, "Runs of each, the fastest counts (default 3)")->check(CLI::Range(1, 100));

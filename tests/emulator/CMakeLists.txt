@@ -65,6 +65,8 @@ maniac_cli_test(run_halts 0 "00000000000003.*stopped: halt at 0002 R" run ${cli}
 maniac_cli_test(bad_image 1 "bad.img:3:21: error: line has 3 fields \\(expected ADDRESS WORD, both octal\\)" run ${cli}/bad.img)
 maniac_cli_test(order_limit 20 "stopped: order limit at 0000 L" run ${cli}/endless.img --max-orders 1000)
 maniac_cli_test(monitor_max_orders 0 "stopped: order limit at 0000 L.*stopped: order limit" monitor ${cli}/endless.img --max-orders 1000 --script ${cli}/endless.mon)
+# The heartbeat on a terminal, and Ctrl-C, through the command (a pseudo-terminal by script(1)).
+add_test(NAME cli.heartbeat_on_a_terminal COMMAND bash ${cli}/heartbeat_pty.sh $<TARGET_FILE:maniac> ${cli}/endless.img)
 maniac_cli_test(time_limit 21 "stopped: time limit.*machine time: 2.000000 s" run ${cli}/endless.img --max-time 2s)
 maniac_cli_test(read_around_stop 15 "stopped: read-around fault at 0000 L.*spot 0001 disturbed 16 times" run ${cli}/endless.img --read-around stop --profile ${cli}/weak-spot.toml --max-orders 100000)
 maniac_cli_test(bad_option 2 "--read-around: expected off, count, warn, stop or inject" run ${cli}/endless.img --read-around sometimes)
