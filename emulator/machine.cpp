@@ -7,6 +7,7 @@
 
 #include "emulator/charset.hpp"
 #include "emulator/files/text_lines.hpp"
+#include "emulator/slot_decoding.hpp"
 
 namespace maniac {
 

@@ -241,17 +241,7 @@ class Machine {
   // Decoding a slot: inline, since every store into code is paid for by a
   // decode when the order next runs. Codes outside the order code and printer
   // characters take decode_elsewhere.
-  Slot decode(std::uint32_t slot) const {
-    constexpr auto kHaltClass = static_cast<std::uint8_t>(TimeClass::Halt);
-    const auto number = static_cast<std::uint16_t>(slot);
-    if (slot >= kSlots) return {0, 0, kRanOff, kHaltClass, 0, number};
-    const Nanoseconds fetch = slot % 2 == 0 ? profile_.fetch : 0;
-    const Order o = order_at(memory[slot / 2], slot % 2 == 1);
-    const Decoding& d = decoding_[o.code];
-    if (d.check == kMemoryOperand && o.address >= kMemoryWords) return {fetch, o.address, kBadAddress, kHaltClass, 0, number};
-    if (d.check == kElsewhere) return decode_elsewhere(slot, o);
-    return {d.time + d.per_address * o.address + fetch, o.address, o.code, d.time_class, readdress_below_[o.code], number};
-  }
+  Slot decode(std::uint32_t slot) const;  // emulator/slot_decoding.hpp
   Slot decode_elsewhere(std::uint32_t slot, Order o) const;
   // What decoding needs of each operation code under the profile (set_profile
   // fills it): order_time(op, address) = time + per_address * address.
@@ -276,23 +266,8 @@ class Machine {
   // `executing`: the slot running (kSlots: none). Called before the word
   // changes, so a buffered order's operation code (which a stop names) is still
   // there to keep. Inline: every store runs it.
-  void invalidate(std::uint32_t address, std::uint32_t executing) {
-    Slot& right = cells_[2 * address + 1].slot;
-    make_stale(cells_[2 * address].slot);
-    if (executing != 2 * address) {
-      make_stale(right);
-    } else if (right.op != kBuffered && right.op != kStale) {
-      buffered_op_[2 * address + 1] = right.op;
-      buffered_code_[2 * address + 1] = static_cast<std::uint8_t>(order_at(memory[address], true).code);
-      right.op = kBuffered;
-      right.readdress_below = 0;
-    }
-    decoded_[address] = right.op == kBuffered;
-  }
-  static void make_stale(Slot& slot) {
-    slot.op = kStale;
-    slot.readdress_below = 0;
-  }
+  void invalidate(std::uint32_t address, std::uint32_t executing);
+  static void make_stale(Slot& slot);
   // Word w about to be stored over word x, which may hold decoded code,
   // while the order in cell `executing` runs: true if both slots take w's
   // orders in place, holding the same operations as now (the word's
@@ -302,57 +277,19 @@ class Machine {
   // not the one executing: a data word's slots (decoded at the load, never
   // run) go stale at its first store, so later stores into it are one test.
   // Out of line: inlined, it costs the order loop its registers (measured).
-  [[gnu::noinline]] bool stored_in_place(std::uint32_t x, Word w, const Cell* executing) {
-    constexpr std::uint64_t kOperations = (std::uint64_t{0xff} << (kOrderBits + kAddressBits)) | (std::uint64_t{0xff} << kAddressBits);
-    Cell* const left = &cells_[2 * std::size_t{x}];
-    Cell* const right = left + 1;
-    const std::uint64_t b = bits(w);
-    if (((bits(memory[x]) ^ b) & kOperations) != 0 || (left->executions | right->executions) == 0 ||
-        static_cast<std::size_t>(executing - left) < 2)
-      return false;
-    const auto left_address = static_cast<std::uint32_t>(b >> kOrderBits) & kAddressMask;
-    const auto right_address = static_cast<std::uint32_t>(b) & kAddressMask;
-    if (left_address < left->slot.readdress_below && right_address < right->slot.readdress_below) {  // the usual case
-      left->slot.address = static_cast<std::uint16_t>(left_address);
-      right->slot.address = static_cast<std::uint16_t>(right_address);
-      return true;
-    }
-    if (left->slot.op != kStale && !readdress(2 * x, left_address)) return false;
-    if (right->slot.op != kStale && !readdress(2 * x + 1, right_address)) return false;
-    decoded_[x] = left->slot.op != kStale || right->slot.op != kStale;
-    return true;
-  }
+  [[gnu::noinline]] bool stored_in_place(std::uint32_t x, Word w, const Cell* executing);
   // Slot s, decoded, takes a new address as a decode would set it: the
   // address alone, or for a shift the address and its new time. False: it
   // must be decoded again (the order's decode may change: a jump or operand
   // out of memory, a stop).
-  bool readdress(std::uint32_t s, std::uint32_t address) {
-    // (Inline: the loop's address-modify orders and whole-order stores run it.)
-    Slot& slot = cells_[s].slot;
-    if (address < slot.readdress_below) {
-      slot.address = static_cast<std::uint16_t>(address);
-      return true;
-    }
-    return readdress_timed(s, address);
-  }
+  bool readdress(std::uint32_t s, std::uint32_t address);
   // Past the slot's bound: a shift takes its new count and time; anything else must be decoded again.
-  bool readdress_timed(std::uint32_t s, std::uint32_t address) {
-    Slot& slot = cells_[s].slot;
-    const Decoding& d = decoding_[slot.op];
-    if (d.per_address == 0) return false;
-    retime(s, d.time + d.per_address * address + (s % 2 == 0 ? profile_.fetch : 0));
-    slot.address = static_cast<std::uint16_t>(address);
-    return true;
-  }
+  bool readdress_timed(std::uint32_t s, std::uint32_t address);
   // Slot s's time becomes `cost`, its class staying: what its executions
   // charged under the old time is kept as its extra time (the ledger's time
   // of a slot is executions * cost + extra), so nothing is folded. Not for a
   // jump, whose extra time is its fetches of right-hand targets.
-  void retime(std::uint32_t s, Nanoseconds cost) {
-    Cell& c = cells_[s];
-    extra_time_[s] += static_cast<Nanoseconds>(c.executions) * (c.slot.cost - cost);
-    c.slot.cost = cost;
-  }
+  void retime(std::uint32_t s, Nanoseconds cost);
   void fold(std::uint32_t slot);  // move a slot's counts into the ledger before its class changes
   bool operand_access(std::uint32_t address, bool write, Stop& stop);
   // The stop, explained from the state it left (drum_transfer: an address stop of a drum order).
@@ -360,11 +297,7 @@ class Machine {
   unsigned code_run(std::uint32_t slot) const;
   bool apply_read_around(std::uint32_t address, Stop& stop);
   // The fenced loop's access that its cheap path did not take (its clock never goes back in a run).
-  bool read_around_slow(std::uint32_t address, Stop& stop) {
-    const auto failure = read_around.access_slow(address, clock, pending_errors_);
-    if (!failure && pending_errors_.empty()) [[likely]] return false;
-    return read_around_done(failure, stop);
-  }
+  bool read_around_slow(std::uint32_t address, Stop& stop);
   bool read_around_done(const std::optional<SpotFailure>& failure, Stop& stop);  // bit errors applied, the failure reported
 
   Profile profile_;

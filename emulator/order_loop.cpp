@@ -39,6 +39,7 @@
 #include "emulator/machine.hpp"
 #include "emulator/monitor_history.hpp"
 #include "emulator/files/text_lines.hpp"
+#include "emulator/slot_decoding.hpp"
 
 #ifndef MANIAC_SWITCH_DISPATCH
 #define MANIAC_SWITCH_DISPATCH 0

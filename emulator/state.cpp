@@ -10,6 +10,7 @@
 #include "emulator/files/input_limits.hpp"
 #include "emulator/files/sealed_file.hpp"
 #include "emulator/files/text_lines.hpp"
+#include "emulator/slot_decoding.hpp"  // StateCodec decodes every slot of a restored machine
 
 namespace maniac {
 
