@@ -72,7 +72,9 @@ class Writer {
     return "";
   }
 
-  static bool written_as_orders(Word w) { return w != 0 && clean(order_at(w, false)) && clean(order_at(w, true)); }
+  static bool orders_fit(Word w) { return clean(order_at(w, false)) && clean(order_at(w, true)); }
+  // A zero word is data (.word 0) unless a label names its right order.
+  static bool written_as_orders(Word w) { return w != 0 && orders_fit(w); }
 
   std::string comment(Word w) const {
     const Order l = order_at(w, false), r = order_at(w, true);
@@ -104,7 +106,7 @@ class Writer {
       if (!plain_name(s.name) || s.value > kMemoryWords) continue;
       if (!s.right) {
         labels.emplace(s.value, s.name);
-      } else if (s.value < kMemoryWords && image_.present.test(s.value) && written_as_orders(image_.words[s.value])) {
+      } else if (s.value < kMemoryWords && image_.present.test(s.value) && orders_fit(image_.words[s.value])) {
         right_labels.emplace(s.value, s.name);
       } else {
         out += fmt::format("; symbol {} = {:o} R cannot be written as a label (no right order there)\n", s.name, s.value);
@@ -126,9 +128,9 @@ class Writer {
       }
       const Word w = image_.words[a];
       const Order l = order_at(w, false), r = order_at(w, true);
-      if (written_as_orders(w)) {
+      const auto [rfirst, rlast] = right_labels.equal_range(a);
+      if (written_as_orders(w) || rfirst != rlast) {
         out += fmt::format("        {:<22}; {:04o} L\n", order_text(l), a);
-        const auto [rfirst, rlast] = right_labels.equal_range(a);
         for (auto it = rfirst; it != rlast; ++it) out += it->second + ":\n";
         out += fmt::format("        {:<22}; {:04o} R\n", order_text(r), a);
       } else {
