@@ -168,10 +168,6 @@ class Machine {
   std::uint32_t control = 0;  // slot of the next order
   bool overflow = false;      // set by any order that left the word; cleared by the user
   std::uint64_t overflows = 0;
-  // The overflows by the slot of the order whose result left the word, so a
-  // program that relies on the adder's wrap can tell its wraps from a real
-  // overflow. Counted since the load or reset (not kept in a saved state).
-  std::array<std::uint64_t, kSlots + 1> overflows_at{};
   bool stop_on_overflow = false;
   Nanoseconds clock = 0;
   std::uint64_t orders = 0;   // orders executed
@@ -179,7 +175,16 @@ class Machine {
   // Count the multiplier's one bits under a profile that does not charge for
   // them (for the sensitivity of multiply_per_one_bit): a popcount a multiply.
   bool count_multiplier_bits = false;
+  // Memory first of the arrays, within the object's first 128 bytes: the
+  // loop reaches a word as this + 8 x + a one-byte displacement. Put after a
+  // 16 KB array (overflows_at was, in 1cd4362), GCC allocated the fast loop's
+  // registers otherwise and it ran 0.21 host instructions an order more
+  // (callgrind; docs/performance.md).
   std::array<Word, kMemoryWords> memory{};
+  // The overflows by the slot of the order whose result left the word, so a
+  // program that relies on the adder's wrap can tell its wraps from a real
+  // overflow. Counted since the load or reset (not kept in a saved state).
+  std::array<std::uint64_t, kSlots + 1> overflows_at{};
   Drum drum;
   Tape tape;
   Printer printer;
@@ -349,8 +354,8 @@ class Machine {
   SlotFlags stop_at_;
   std::vector<std::uint32_t> stop_slots_;
   std::uintptr_t stop_handle_ = 0;
-  const Cell* resume_cell_ = nullptr;
-  bool fetch_carried_ = false;  // the read-around fenced loop left the next order's fetch to the instrumented loop  // the cell a run started at, until it has run: a stop cell there runs its order
+  const Cell* resume_cell_ = nullptr;  // the cell a run started at, until it has run: a stop cell there runs its order
+  bool fetch_carried_ = false;  // the read-around fenced loop left the next order's fetch to the instrumented loop
 };
 
 }  // namespace maniac
