@@ -33,6 +33,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstddef>
 #include <limits>
 
 #include "emulator/charset.hpp"
@@ -228,6 +229,10 @@ Stop Machine::execute(const RunLimits& limits) {
   constexpr bool kInstrumented = kLoop == Loop::Instrumented;
   constexpr bool kReadAround = kLoop == Loop::FencedReadAround;  // the fenced loop with read-around accounting
   constexpr bool kFenced = kLoop == Loop::Fenced || kReadAround;
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Winvalid-offsetof"  // Machine is not standard-layout; GCC and Clang give the offset all the same
+  [[maybe_unused]] constexpr std::size_t kCellsOffset = offsetof(Machine, cells_);  // for CELL_AT
+#pragma GCC diagnostic pop
 #if MANIAC_SWITCH_DISPATCH
   const auto handle = [](std::uint8_t h) { return std::uintptr_t{h}; };
   std::uint8_t selected = 0;
@@ -348,12 +353,18 @@ Stop Machine::execute(const RunLimits& limits) {
 #define CHARGE() do { t += cell->slot.cost; ++cell->executions; } while (0)
 #define CHARGE_EXTRA(extra) do { const Nanoseconds e_ = (extra); t += e_; extra_time_[PC()] += e_; } while (0)
   // (The target cell from `this` each time, opaque to the compiler, which
-  // would otherwise keep the cells' address in a stack slot: measured.)
+  // would otherwise keep the cells' address in a stack slot: measured. On
+  // x86-64 one lea from `this`, the slot's offset and the cells' offset: a
+  // copy of `this` made opaque by an empty asm cost a move a taken jump.)
+#if defined(__x86_64__)
+#define CELL_AT(target) \
+    asm("lea %c2(%1,%3), %0" : "=r"(cell) : "r"(this), "i"(kCellsOffset), "r"(std::size_t{(target)} * sizeof(Cell)))
+#else
+#define CELL_AT(target) do { Machine* self_ = this; asm("" : "+r"(self_)); cell = &self_->cells_[(target)]; } while (0)
+#endif
 #define JUMP(target) do { \
     if constexpr (kInstrumented) { if (instruments.record_jumps) jump_sources[jump_count++ % jump_sources.size()] = PC(); fetch_pending = true; } \
-    Machine* self_ = this; \
-    asm("" : "+r"(self_)); \
-    cell = &self_->cells_[(target)]; \
+    CELL_AT(target); \
   } while (0)
   // A slot's handler, unless it is a stop cell (only on the paths where a slot is decoded again).
 #define SET_HANDLE(s, h) do { const std::uint32_t hs_ = (s); cells_[hs_].handle = stop_at_.test(hs_) ? stop_handle_ : (h); } while (0)
@@ -833,6 +844,11 @@ begin:
 
 leave: __attribute__((unused));  // fenced: the clock passed the fence; the exact checks, and the next fence
   if constexpr (kFenced) {
+    // The control register and the clock in their own registers here: every
+    // order that may leave (a taken jump, a shift, a device) then jumps here as
+    // it is. Without it GCC copied the clock to another register on each of
+    // those paths, for this block alone (0.35 host instructions an order, callgrind).
+    asm("" : "+r"(cell), "+r"(t));
     if (interrupt) {
       interrupt = false;
       STOP_HERE(StopReason::Interrupted);
