@@ -348,6 +348,12 @@ class Machine {
   // Stop cells (stop_at): the flags and the slots, and the stop handler (set as each run starts).
   SlotFlags stop_at_;
   std::vector<std::uint32_t> stop_slots_;
+  // The read-around fenced loop's fetch of each slot's word, set when the run
+  // starts: the word of a left order; of a right order with kRightFetch (its
+  // word is fetched only when a jump goes to it); kNoFetch for a stop cell
+  // (which fetches when the run resumes there) and past the last word.
+  static constexpr std::uint16_t kRightFetch = 0x8000, kNoFetch = 0xffff;
+  std::array<std::uint16_t, kSlots + 1> fetch_word_{};
   std::uintptr_t stop_handle_ = 0;
   const Cell* resume_cell_ = nullptr;
   bool fetch_carried_ = false;  // the read-around fenced loop left the next order's fetch to the instrumented loop  // the cell a run started at, until it has run: a stop cell there runs its order

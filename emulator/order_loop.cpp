@@ -187,7 +187,7 @@ Stop Machine::step(std::uint64_t n) {
 // resumes there; and stops once an order whose access failed is done (LATE).
 #define NEXT() do { \
     if constexpr (!kFenced) { if (--left == 0) goto settle; } \
-    if constexpr (kReadAround) { LATE(); if (cell->slot.number % 2 == 0) FETCH(); } \
+    if constexpr (kReadAround) { LATE(); FETCH_LEFT(); } \
     asm("" : "+r"(cell)); \
     DISPATCH(cell->handle); \
   } while (0)
@@ -207,7 +207,7 @@ Stop Machine::step(std::uint64_t n) {
       if constexpr (kReadAround) { \
         LATE(); \
         if (t >= fence_.clock) { fetch_due = cell->slot.number % 2 == 0; goto leave; } \
-        if (cell->slot.number % 2 == 0) FETCH(); \
+        FETCH_LEFT(); \
       } \
       if (t >= fence_.clock) goto leave; \
       DISPATCH(cell->handle); \
@@ -271,6 +271,11 @@ Stop Machine::execute(const RunLimits& limits) {
   // handler runs the slot's own when the run resumes there.
   stop_handle_ = handle(hStopAt);
   for (const std::uint32_t s : stop_slots_) cells_[s].handle = stop_handle_;
+  if constexpr (kLoop == Loop::FencedReadAround) {
+    for (std::uint32_t s = 0; s < kSlots; ++s) fetch_word_[s] = static_cast<std::uint16_t>(s / 2 | (s % 2 == 0 ? 0 : kRightFetch));
+    fetch_word_[kSlots] = kNoFetch;
+    for (const std::uint32_t s : stop_slots_) fetch_word_[s] = kNoFetch;
+  }
 
   // A, the clock and the control register in named host registers: left to
   // itself, GCC keeps A and the clock in stack slots in this large function
@@ -340,7 +345,15 @@ Stop Machine::execute(const RunLimits& limits) {
     } \
   } while (0)
   // The fetch of the word of the order about to run (not past the last word, not a stop cell's before it runs).
-#define FETCH() do { if (cell->slot.number < kSlots && cell->handle != stop_handle_) READ_AROUND(std::uint32_t{cell->slot.number} / 2); } while (0)
+#define FETCH() do { \
+    const std::uint32_t w_ = fetch_word_[cell->slot.number]; \
+    if (w_ != kNoFetch) READ_AROUND(w_ & ~std::uint32_t{kRightFetch}); \
+  } while (0)
+  // The same after an order that went on to the next slot: only a left order's word.
+#define FETCH_LEFT() do { \
+    const std::uint32_t w_ = fetch_word_[cell->slot.number]; \
+    if (w_ < kMemoryWords) READ_AROUND(w_); \
+  } while (0)
   // An order done after a read-around stop: the run stops (the instrumented loop's settle).
 #define LATE() do { if (late.reason != StopReason::None) [[unlikely]] goto stopped; } while (0)
 #define NOTE_OVERFLOW() (overflow = true, ++overflows, ++overflows_at[PC()], stop_on_overflow)

@@ -46,6 +46,7 @@ ReadAround::ReadAround(const Profile& profile, ReadAroundPolicy policy, double e
   lane_limit_.fill(kLaneRoom);
   for (std::uint32_t s = 0; s < kMemoryWords; ++s) lane_limit_[lane_of(s)] = static_cast<std::uint16_t>(std::min(spot_limit_[s], kLaneRoom));
   thr_.fill(std::numeric_limits<Nanoseconds>::min());
+  least_limit_ = std::min(*std::min_element(spot_limit_.begin(), spot_limit_.end()), kLaneRoom);
   until_error_ = draw_gap();
 }
 // splitmix64: small, fast, and its whole state is one word we can save.
@@ -175,11 +176,10 @@ void ReadAround::fold_row(unsigned row, std::int64_t round, std::uint32_t keep) 
     pass_over(row, clock);
     if (clock < start_[row]) return start_[row];
   }
-  const Nanoseconds into = clock - start_[row];
-  const unsigned first = column == 0 ? 0 : column - 1, last = column + 1 < kSide ? column + 1 : column;
-  std::uint32_t passed = 0;
-  for (unsigned c = first; c <= last; ++c) passed |= static_cast<std::uint32_t>(into >= static_cast<Nanoseconds>(c) * spot_period_) << c;
-  passed &= ~early_[row];
+  // The columns the regenerator has passed: 0 to into / period (at most 30, in the pass).
+  const auto to = static_cast<unsigned>((clock - start_[row]) / spot_period_);
+  const std::uint32_t near = (std::uint32_t{7} << column >> 1) & ((std::uint32_t{2} << to) - 1);  // the column and those beside it
+  std::uint32_t passed = near & ~early_[row];
   early_[row] |= passed;
   for (; passed != 0; passed &= passed - 1) fold(row * kSide + static_cast<unsigned>(std::countr_zero(passed)), lane_round_[row]);
   if (later_[row]) [[unlikely]] reseed(row);
@@ -243,6 +243,7 @@ void ReadAround::rebase(Nanoseconds clock) {
   }
   thr_.fill(std::numeric_limits<Nanoseconds>::min());
   budget_ = granted_ = 0;
+  marks_ = 0;
   rebase_due_ = false;
 }
 
@@ -250,10 +251,11 @@ std::optional<SpotFailure> ReadAround::access_slow(std::uint32_t address, Nanose
   settle();
   if (rebase_due_) rebase(clock);
   now_ = clock;
+  mark(clock);
   const unsigned row = address / kSide, column = address % kSide;
-  Nanoseconds thr = std::numeric_limits<Nanoseconds>::max();
-  for (unsigned q = row == 0 ? 0 : row - 1; q <= row + 1 && q < kSide; ++q)
-    thr = std::min(thr, bring_up_to_date(q, column, clock));
+  Nanoseconds thr = bring_up_to_date(row, column, clock);
+  if (row > 0) thr = std::min(thr, bring_up_to_date(row - 1, column, clock));
+  if (row + 1 < kSide) thr = std::min(thr, bring_up_to_date(row + 1, column, clock));
   thr_[row] = thr;
   if (budget_ == 0) return access_exact(address, errors);
   --budget_;
@@ -271,6 +273,22 @@ void ReadAround::count_budget() {
   for (unsigned q = 1; q <= kSide; ++q) {
     lanes_[q * kStride] = 0;
     for (unsigned c = kSide + 1; c < kStride; ++c) lanes_[q * kStride + c] = 0;
+  }
+  // Without a count resumed from a record (spills), none is more than the
+  // accesses since the newest mark a raster old: the least limit less those is
+  // a budget, without looking at a count (unless it is small: then the counts).
+  mark(now_);
+  if (spills_ == 0) {
+    for (unsigned k = 1; k <= std::min(marks_, kMarks); ++k) {
+      const unsigned i = (marks_ - k) % kMarks;
+      if (now_ - mark_clock_[i] < raster_) continue;
+      const std::uint64_t since = accesses_ - mark_accesses_[i];
+      if (since + kLeastBudget >= least_limit_) break;
+      std::uint64_t budget = least_limit_ - since;
+      if (until_error_ != 0) budget = std::min(budget, until_error_ - 1);
+      budget_ = granted_ = static_cast<std::int64_t>(budget);
+      return;
+    }
   }
   // Eight lanes at a time (SSE2's width; GCC's vector extensions, portable):
   // the least of the limit (at most kLaneRoom) less the count, or the limit
@@ -309,7 +327,7 @@ void ReadAround::count_budget() {
   }
   std::uint64_t budget = room;
   if (until_error_ != 0) budget = std::min(budget, until_error_ - 1);
-  budget_ = granted_ = budget;
+  budget_ = granted_ = static_cast<std::int64_t>(budget);
 }
 
 // The access with every test, as the model has always made it; then the budget again.

@@ -77,8 +77,11 @@ class ReadAround {
   // access adds at most one to a spot) or a lane to overflow, and fewer than
   // the accesses to the next random bit error.
   [[gnu::always_inline]] bool access_quick(std::uint32_t address, Nanoseconds clock) {
-    if (clock >= thr_[address / kSide] || budget_ == 0) [[unlikely]] return false;
-    --budget_;
+    if (clock >= thr_[address / kSide]) [[unlikely]] return false;
+    if (--budget_ < 0) [[unlikely]] {  // (a subtraction and its sign: the budget was 0)
+      budget_ = 0;
+      return false;
+    }
     add_neighbours(address);
     return true;
   }
@@ -101,8 +104,8 @@ class ReadAround {
   };
   std::vector<SpotReport> worst_spots(std::size_t count) const;
   std::uint64_t failures() const { return failures_; }
-  std::uint64_t accesses() const { return accesses_ + (granted_ - budget_); }
-  std::uint64_t until_error() const { return until_error_ == 0 ? 0 : until_error_ - (granted_ - budget_); }
+  std::uint64_t accesses() const { return accesses_ + static_cast<std::uint64_t>(granted_ - budget_); }
+  std::uint64_t until_error() const { return until_error_ == 0 ? 0 : until_error_ - static_cast<std::uint64_t>(granted_ - budget_); }
   std::uint64_t injected() const { return injected_; }
   std::string report(std::size_t count) const;
   // A spot's own record: the most disturbances between two of its
@@ -130,12 +133,13 @@ class ReadAround {
   static constexpr unsigned lane_of(std::uint32_t address) { return address + address / kSide * (kStride - kSide) + kStride + 1; }
 
   [[gnu::always_inline]] void add_neighbours(std::uint32_t address) {
-    char* const base = reinterpret_cast<char*>(lanes_.data()) + 2 * lane_of(address);
-    add64(base - 2 * (kStride + 1), 0x0000000100010001ull);
-    add64(base - 2, 0x0000000100000001ull);
-    add64(base + 2 * (kStride - 1), 0x0000000100010001ull);
+    // lane_of(address) less kStride + 1: the row above's first lane of the three (one index, three displacements)
+    std::uint16_t* const above = lanes_.data() + (address + address / kSide * (kStride - kSide));
+    add64(above, 0x0000000100010001ull);
+    add64(above + kStride, 0x0000000100000001ull);
+    add64(above + 2 * kStride, 0x0000000100010001ull);
   }
-  [[gnu::always_inline]] static void add64(char* p, std::uint64_t v) {
+  [[gnu::always_inline]] static void add64(std::uint16_t* p, std::uint64_t v) {
     std::uint64_t w;
     std::memcpy(&w, p, sizeof w);
     w += v;
@@ -150,7 +154,7 @@ class ReadAround {
   std::uint32_t record_disturbed(std::uint32_t s) const { return in_fold(s) ? fold_counts_[s] : disturbed_[s]; }
   bool record_failed(std::uint32_t s) const { return in_fold(s) ? ((fold_failed_[s / kSide] >> (s % kSide)) & 1) != 0 : failed_[s] != 0; }
   void settle() {  // the cheap accesses since the budget was given, counted
-    const std::uint64_t used = granted_ - budget_;
+    const auto used = static_cast<std::uint64_t>(granted_ - budget_);
     accesses_ += used;
     if (until_error_ != 0) until_error_ -= used;
     granted_ = budget_;
@@ -163,6 +167,12 @@ class ReadAround {
   void rebase(Nanoseconds clock);
   std::optional<SpotFailure> access_exact(std::uint32_t address, std::vector<BitError>& errors);
   void count_budget();
+  void mark(Nanoseconds clock) {
+    if (marks_ != 0 && clock - mark_clock_[(marks_ - 1) % kMarks] < raster_ / 8) return;
+    mark_clock_[marks_ % kMarks] = clock;
+    mark_accesses_[marks_ % kMarks] = accesses_;
+    ++marks_;
+  }
   void random_error(std::uint32_t address, std::vector<BitError>& errors);
   std::uint64_t next_random();
   std::uint64_t draw_gap();
@@ -173,8 +183,17 @@ class ReadAround {
   std::uint32_t limit_ = 1024;
   // The cheap path's state.
   std::array<Nanoseconds, kSide> thr_{};  // per row of the address: the cheap path holds before this clock
-  std::uint64_t budget_ = 0;              // cheap accesses left (0: the next access counts it again)
-  std::uint64_t granted_ = 0;             // the budget when given (settle() counts what was used)
+  std::int64_t budget_ = 0;               // cheap accesses left (0: the next access counts it again)
+  std::int64_t granted_ = 0;              // the budget when given (settle() counts what was used)
+  // The accesses made by a time, taken now and then (count_budget, access_slow): every count
+  // still growing began at its spot's last regeneration, less than a raster ago, so
+  // none is more than the accesses since a time a raster back.
+  static constexpr unsigned kMarks = 16;
+  static constexpr std::uint64_t kLeastBudget = 64;  // below it the budget is counted spot by spot
+  std::array<Nanoseconds, kMarks> mark_clock_{};
+  std::array<std::uint64_t, kMarks> mark_accesses_{};
+  unsigned marks_ = 0;          // marks taken since the last new start (the newest at (marks_ - 1) % kMarks)
+  std::uint32_t least_limit_ = 0;  // the least spot limit, at most kLaneRoom
   alignas(64) std::array<std::uint16_t, kLanes> lanes_{};  // disturbances since the spot's round began
   // Per row: the round of its spots' lanes, but for those the regenerator has
   // passed in the row's next round and whose counts were folded early (the
