@@ -21,16 +21,19 @@ struct Trial {
   std::vector<Access> accesses;
 };
 
-Trial random_trial(std::mt19937_64& g) {
+// `strong`: no weak spots and a limit of 100 or more, where the budget comes
+// from the accesses since a mark a raster old rather than from the counts.
+Trial random_trial(std::mt19937_64& g, bool strong = false) {
   Trial t;
   t.profile = ias();
   const auto pick = [&](std::uint64_t n) { return static_cast<std::uint64_t>(g() % n); };
   const Nanoseconds periods[] = {1, 2, 7, 20'000, 24'000, static_cast<Nanoseconds>(1 + pick(100'000))};
   t.profile.regeneration_spot = periods[pick(std::size(periods))];
   const std::uint32_t limits[] = {1, 2, 5, 15, 40, 200, 1024};
-  t.profile.read_around_limit = limits[pick(std::size(limits))];
+  const std::uint32_t strong_limits[] = {100, 130, 200, 1024};
+  t.profile.read_around_limit = strong ? strong_limits[pick(std::size(strong_limits))] : limits[pick(std::size(limits))];
   t.profile.weak_spots.clear();
-  for (std::uint64_t k = pick(4); k > 0; --k) t.profile.weak_spots.push_back(static_cast<std::uint32_t>(pick(kMemoryWords)));
+  for (std::uint64_t k = strong ? 0 : pick(4); k > 0; --k) t.profile.weak_spots.push_back(static_cast<std::uint32_t>(pick(kMemoryWords)));
   t.profile.weak_spot_limit = static_cast<std::uint32_t>(1 + pick(20));
   const ReadAroundPolicy policies[] = {ReadAroundPolicy::Count, ReadAroundPolicy::Warn, ReadAroundPolicy::Stop, ReadAroundPolicy::Inject};
   t.policy = policies[pick(4)];
@@ -57,6 +60,17 @@ Trial random_trial(std::mt19937_64& g) {
     switch (pick(6)) {  // the address
       case 0: case 1: t.accesses.push_back({hot[pick(hot.size())], clock}); break;
       case 2: t.accesses.push_back({corners[pick(std::size(corners))], clock}); break;
+      case 4:
+        if (strong) {  // a hammered address, within a round or two: past a limit of 100 or more
+          const std::uint32_t a = hot[pick(hot.size())];
+          for (std::uint64_t k = 50 + pick(300); k > 0; --k) {
+            t.accesses.push_back({a, clock});
+            clock += static_cast<Nanoseconds>(pick(static_cast<std::uint64_t>(spot / 2 + 1)));
+          }
+        } else {
+          t.accesses.push_back({static_cast<std::uint32_t>(pick(kMemoryWords)), clock});
+        }
+        break;
       case 3: {  // a burst at one clock, as a drum transfer makes it
         const auto first = static_cast<std::uint32_t>(pick(kMemoryWords));
         const auto count = static_cast<std::uint32_t>(std::min<std::uint64_t>(1 + pick(64), kMemoryWords - first));
@@ -86,6 +100,22 @@ TEST(ReadAroundEquivalence, RandomSequencesUnderEveryPolicyEqualTheReference) {
   // The trials reach what they are meant to test: failures and bit errors, not only counts.
   EXPECT_GT(with_failures, 100);
   EXPECT_GT(with_errors, 20);
+}
+
+TEST(ReadAroundEquivalence, StrongSpotsUnderEveryPolicyEqualTheReference) {
+  std::mt19937_64 g(53);
+  int with_failures = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Trial t = random_trial(g, true);
+    const std::string d = replay_both(t.accesses, t.profile, t.policy, t.rate, t.seed, 257);
+    ASSERT_EQ(d, "") << "trial " << trial << ", policy " << read_around_policy_name(t.policy) << ", period "
+                     << t.profile.regeneration_spot << ", limit " << t.profile.read_around_limit;
+    ReferenceReadAround ref(t.profile, t.policy, t.rate, t.seed);
+    std::vector<BitError> e;
+    for (const Access& a : t.accesses) ref.access(a.address, a.clock, e);
+    with_failures += ref.failures() > 0;
+  }
+  EXPECT_GT(with_failures, 20);  // spots that fail, not only counts under their limits
 }
 
 // The reference itself, against the counts worked out by hand: one address
