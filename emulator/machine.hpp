@@ -297,7 +297,7 @@ class Machine {
   unsigned code_run(std::uint32_t slot) const;
   bool apply_read_around(std::uint32_t address, Stop& stop);
   // The fenced loop's access that its cheap path did not take (its clock never goes back in a run).
-  bool read_around_slow(std::uint32_t address, Stop& stop);
+  bool read_around_exact(std::uint32_t address, Stop& stop);
   bool read_around_done(const std::optional<SpotFailure>& failure, Stop& stop);  // bit errors applied, the failure reported
 
   Profile profile_;

@@ -338,9 +338,9 @@ Stop Machine::execute(const RunLimits& limits) {
   // rest (a failure, bit errors) as the instrumented loop makes it.
 #define READ_AROUND(address) do { \
     const std::uint32_t ra_ = (address); \
-    if (!read_around.access_quick(ra_, t)) [[unlikely]] { \
+    if (!read_around.access_quick(ra_, t) && !read_around.advance(ra_, t)) [[unlikely]] { \
       SAVE(); \
-      if (read_around_slow(ra_, late)) late.slot = PC(); \
+      if (read_around_exact(ra_, late)) late.slot = PC(); \
       RESTORE(); \
     } \
   } while (0)

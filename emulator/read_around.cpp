@@ -46,6 +46,7 @@ ReadAround::ReadAround(const Profile& profile, ReadAroundPolicy policy, double e
   lane_limit_.fill(kLaneRoom);
   for (std::uint32_t s = 0; s < kMemoryWords; ++s) lane_limit_[lane_of(s)] = static_cast<std::uint16_t>(std::min(spot_limit_[s], kLaneRoom));
   thr_.fill(std::numeric_limits<Nanoseconds>::min());
+  mark_gap_ = std::max<Nanoseconds>(1, raster_ / 8);
   least_limit_ = std::min(*std::min_element(spot_limit_.begin(), spot_limit_.end()), kLaneRoom);
   until_error_ = draw_gap();
 }
@@ -247,7 +248,7 @@ void ReadAround::rebase(Nanoseconds clock) {
   rebase_due_ = false;
 }
 
-std::optional<SpotFailure> ReadAround::access_slow(std::uint32_t address, Nanoseconds clock, std::vector<BitError>& errors) {
+bool ReadAround::advance(std::uint32_t address, Nanoseconds clock) {
   settle();
   if (rebase_due_) rebase(clock);
   now_ = clock;
@@ -257,10 +258,10 @@ std::optional<SpotFailure> ReadAround::access_slow(std::uint32_t address, Nanose
   if (row > 0) thr = std::min(thr, bring_up_to_date(row - 1, column, clock));
   if (row + 1 < kSide) thr = std::min(thr, bring_up_to_date(row + 1, column, clock));
   thr_[row] = thr;
-  if (budget_ == 0) return access_exact(address, errors);
+  if (budget_ == 0) return false;
   --budget_;
   add_neighbours(address);
-  return std::nullopt;
+  return true;
 }
 
 // The budget: the accesses certain to make no spot fail (a spot below its

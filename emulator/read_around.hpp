@@ -85,8 +85,17 @@ class ReadAround {
     add_neighbours(address);
     return true;
   }
-  // access() once access_quick() has said no, at a clock not gone back.
-  std::optional<SpotFailure> access_slow(std::uint32_t address, Nanoseconds clock, std::vector<BitError>& errors);
+  // access() once access_quick() has said no, at a clock not gone back: the
+  // rows brought up to date and the access counted cheaply (advance), or,
+  // when the budget is spent, counted exactly (access_exact: a spot may fail).
+  // advance() touches nothing but this model, so the order loop calls it
+  // without putting its registers back in the machine.
+  std::optional<SpotFailure> access_slow(std::uint32_t address, Nanoseconds clock, std::vector<BitError>& errors) {
+    if (advance(address, clock)) return std::nullopt;
+    return access_exact(address, errors);
+  }
+  bool advance(std::uint32_t address, Nanoseconds clock);
+  std::optional<SpotFailure> access_exact(std::uint32_t address, std::vector<BitError>& errors);
   // The clock is at least `clock` from now on: one gone back is a new start.
   void clock_at(Nanoseconds clock) {
     if (clock < now_) [[unlikely]] {
@@ -165,10 +174,9 @@ class ReadAround {
   void fold_row(unsigned row, std::int64_t round, std::uint32_t keep);
   void reseed(unsigned row);
   void rebase(Nanoseconds clock);
-  std::optional<SpotFailure> access_exact(std::uint32_t address, std::vector<BitError>& errors);
   void count_budget();
   void mark(Nanoseconds clock) {
-    if (marks_ != 0 && clock - mark_clock_[(marks_ - 1) % kMarks] < raster_ / 8) return;
+    if (marks_ != 0 && clock - mark_clock_[(marks_ - 1) % kMarks] < mark_gap_) return;
     mark_clock_[marks_ % kMarks] = clock;
     mark_accesses_[marks_ % kMarks] = accesses_;
     ++marks_;
@@ -193,6 +201,7 @@ class ReadAround {
   std::array<Nanoseconds, kMarks> mark_clock_{};
   std::array<std::uint64_t, kMarks> mark_accesses_{};
   unsigned marks_ = 0;          // marks taken since the last new start (the newest at (marks_ - 1) % kMarks)
+  Nanoseconds mark_gap_ = 1;    // an eighth of a raster: the marks span two rasters
   std::uint32_t least_limit_ = 0;  // the least spot limit, at most kLaneRoom
   alignas(64) std::array<std::uint16_t, kLanes> lanes_{};  // disturbances since the spot's round began
   // Per row: the round of its spots' lanes, but for those the regenerator has

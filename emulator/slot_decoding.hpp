@@ -85,8 +85,8 @@ inline void Machine::retime(std::uint32_t s, Nanoseconds cost) {
   c.slot.cost = cost;
 }
 
-inline bool Machine::read_around_slow(std::uint32_t address, Stop& stop) {
-  const auto failure = read_around.access_slow(address, clock, pending_errors_);
+inline bool Machine::read_around_exact(std::uint32_t address, Stop& stop) {
+  const auto failure = read_around.access_exact(address, pending_errors_);
   if (!failure && pending_errors_.empty()) [[likely]] return false;
   return read_around_done(failure, stop);
 }
