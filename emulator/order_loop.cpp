@@ -467,14 +467,17 @@ dispatch:
     NEXT();
   }
   // The orders whose result may leave the word: A takes it, the overflow is noted.
+  // (The result's two fields read one by one, the function inlined twice and
+  // its work done once: a Wrapped held whole kept its flag in a stack slot,
+  // four instructions more an order here and in the left shift; callgrind.)
 #define WRAPPED_TO_A(h, result) \
   ORDER(h) { \
     CHARGE(); \
     const std::uint32_t x = cell->slot.address; \
     ACCESS(x, false); \
-    const Wrapped v = (result); \
-    A = v.value; \
-    if (v.overflow && NOTE_OVERFLOW()) goto overflowed; \
+    const bool left_word_ = (result).overflow; \
+    A = (result).value; \
+    if (left_word_ && NOTE_OVERFLOW()) goto overflowed; \
     ++cell; \
     NEXT(); \
   }
@@ -642,9 +645,10 @@ multiply: {
   ORDER(hShiftLeft) {
     CHARGE();
     const bool long_shift = !kFenced && cell->slot.cost > bound;
-    const Wrapped v = arith::shift_left(A, cell->slot.address);
-    A = v.value;
-    if (v.overflow && NOTE_OVERFLOW()) goto overflowed;
+    const unsigned n_ = cell->slot.address;
+    const bool left_word_ = arith::shift_left(A, n_).overflow;  // (the fields one by one: see WRAPPED_TO_A)
+    A = arith::shift_left(A, n_).value;
+    if (left_word_ && NOTE_OVERFLOW()) goto overflowed;
     ++cell;
     SHIFT_DONE(long_shift);
   }
