@@ -232,6 +232,7 @@ Stop Machine::execute(const RunLimits& limits) {
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Winvalid-offsetof"  // Machine is not standard-layout; GCC and Clang give the offset all the same
   [[maybe_unused]] constexpr std::size_t kCellsOffset = offsetof(Machine, cells_);  // for CELL_AT
+  static_assert(offsetof(Machine, memory) < 128, "memory within a one-byte displacement of this (machine.hpp says why)");
 #pragma GCC diagnostic pop
 #if MANIAC_SWITCH_DISPATCH
   const auto handle = [](std::uint8_t h) { return std::uintptr_t{h}; };
