@@ -44,8 +44,11 @@ TEST(SceneKeys, EveryKeyIsInTheReferenceOnce) {
 TEST(SceneKeys, DefaultsAreWhatAnEmptySceneReads) {
   const Scene empty = parse_scene("", "empty.toml");
   const Scene fresh;
-  for (const SceneKey& k : scene_keys())
-    if (k.default_note.empty()) EXPECT_EQ(k.show(empty), k.show(fresh)) << k.name;
+  for (const SceneKey& k : scene_keys()) {
+    if (k.default_note.empty()) {
+      EXPECT_EQ(k.show(empty), k.show(fresh)) << k.name;
+    }
+  }
   EXPECT_EQ(empty.name, "empty");  // the noted defaults
   EXPECT_EQ(empty.prominence_centre, empty.axis());
 }
