@@ -14,6 +14,7 @@ add_library(maniac_report STATIC
   sections_inference.cpp
   robustness.cpp
   own_scenes.cpp
+  pool.cpp
   report.cpp
 )
 target_include_directories(maniac_report PUBLIC ${PROJECT_SOURCE_DIR})

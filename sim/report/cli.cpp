@@ -39,8 +39,27 @@ void set_report_build(const char* version, const char* commit) {
   build_commit = commit;
 }
 
+// What the job spent, part by part (--timings): each part's host CPU and its
+// wall span, then the totals against the job's wall time.
+void print_timings(const report::ReportResult& r, double wall, double cpu) {
+  fmt::print("{:<72} {:>8} {:>8} {:>8} {:>6}\n", "part of the job", "CPU s", "from s", "to s", "thread");
+  double sum = 0;
+  for (const report::JobTime& t : r.work) {
+    fmt::print("{:<72} {:8.3f} {:8.3f} {:8.3f} {:6}\n", t.what, t.cpu, t.start, t.end, t.thread);
+    sum += t.cpu;
+  }
+  fmt::print("the parts: {:.2f} s of CPU; the process: {:.2f} s of CPU, {:.2f} s wall ({:.2f} cores busy)\n", sum, cpu, wall, cpu / wall);
+}
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 void register_report_commands(CLI::App& app) {
   auto o = std::make_shared<report::ReportOptions>();
+  auto timings = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
       "reproduce", "Run every historical program on its scenes under each profile and write DIR/report.md, DIR/report.html (the whole report, its pictures inline) and the pictures");
   cmd->add_option("-o,--out", o->out, "Output folder (default: out), replaced as a whole: it may hold only a report");
@@ -55,9 +74,11 @@ void register_report_commands(CLI::App& app) {
   sim::add_snapshot_options(cmd, o->snapshots, o->snapshot_every, 100000,
                             "Write the points of every run under the first profile to DIR every --snapshot-every cycles and at the end "
                             "(DIR/SCENE-PROGRAM-PROFILE.csv, _CCCCCC.vtp and .pvd for ParaView)");
+  cmd->add_flag("--timings", *timings, "After the summary line, each part of the job (every run, every reading of the robustness study, the pictures, "
+                                       "the text) with its host CPU and wall span");
   cmd->footer("Example: maniac reproduce --out out\n"
               "         maniac reproduce --out mine --cycles 20 --profile maniac --scene my.toml --set gas.prominence_height=7 --snapshots snap");
-  cmd->callback([o] {
+  cmd->callback([o, timings] {
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     report::ReportOptions options = *o;
@@ -88,8 +109,10 @@ void register_report_commands(CLI::App& app) {
       check_replaceable_folder(options.out, report::is_report_file);
       const report::ReportResult r = report::make_report(options);
       if (tty) say_error(fmt::format("\r\033[K"));
+      const double wall = elapsed();
       fmt::print("wrote {} and {} ({} files) in {:.1f} s; emulator against the 40-bit model: {} words differ\n", r.files[0], r.files[1], r.files.size(),
-                 elapsed(), r.differing_words);
+                 wall, r.differing_words);
+      if (*timings) print_timings(r, wall, process_cpu_seconds());
       if (r.differing_words != 0) exit_with(1);
       if (r.stopped) exit_with(3);
     } catch (const CLI::Error&) {

@@ -28,6 +28,7 @@
 #include "sim/report/figure_data.hpp"
 #include "sim/report/gas.hpp"
 #include "sim/report/own_scenes.hpp"
+#include "sim/report/pool.hpp"
 #include "sim/report/robustness.hpp"
 #include "sim/report/sections.hpp"
 
@@ -44,51 +45,12 @@ struct Cancelled : std::runtime_error {
   Cancelled() : std::runtime_error("cancelled") {}
 };
 
-// The runs, `jobs` at a time (each run is independent). The first failure
-// cancels the rest at their next cycle and is rethrown.
-std::vector<Run> run_all(const std::vector<RunRequest>& work, const ReportOptions& o) {
-  std::vector<Run> runs(work.size());
-  std::vector<std::exception_ptr> errors(work.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> cancel{false};
-  std::mutex progress_mutex;
-  double total = 0, done = 0;
-  for (const RunRequest& q : work) total += run_cost(q);
-  const auto worker = [&] {
-    for (std::size_t i; (i = next++) < work.size() && !cancel;) {
-      RunRequest q = work[i];
-      const std::string what = fmt::format("{} ({})", q.scene, q.profile);
-      q.advance = [&](double units) {
-        if (cancel) throw Cancelled();
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        done += units;
-        if (o.progress) o.progress(std::min(1.0, done / total), what);
-      };
-      try {
-        runs[i] = execute(q);
-      } catch (...) {
-        errors[i] = std::current_exception();
-        cancel = true;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(work.size())));
-  for (int t = 1; t < jobs; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  // The first real failure, not a run cancelled because of it.
-  for (const auto& e : errors) {
-    if (!e) continue;
-    try {
-      std::rethrow_exception(e);
-    } catch (const Cancelled&) {
-    } catch (...) {
-      throw;
-    }
-  }
-  return runs;
-}
+// A double-precision cycle of problem 1 or 2 (a robustness reading's step)
+// against a cycle of the straightforward neighbour program on the emulator,
+// run_cost's unit: about 0.012 by `maniac reproduce --timings` (a reading's
+// CPU over its cycles, a neighbour run's over its 101). Only the order of the
+// jobs depends on it.
+constexpr double kDoubleCycleCost = 0.012;
 
 // The output folder can be made or replaced: checked before any run, so that
 // a bad --out costs nothing. The new report is made beside it (replace_folder),
@@ -124,6 +86,15 @@ bool is_report_file(const std::string& name) {
 }
 
 ReportResult make_report(const ReportOptions& o) {
+  // Each part of the job timed: the pool's jobs by their threads, the rest by this one.
+  ReportResult result;
+  const double origin = steady_seconds();
+  double cpu = thread_cpu_seconds(), wall = 0;
+  const auto part = [&](const char* what) {
+    const double c = thread_cpu_seconds(), w = steady_seconds() - origin;
+    result.work.push_back({what, c - cpu, wall, w, 0});
+    cpu = c, wall = w;
+  };
   ReportInput in{o, profile_list(o.profile), {}, {}};  // a bad profile name fails before any work
   check_out_folder(o.out);                            // so does a folder that cannot be written
   for (int c : kSnapshotCycles)
@@ -160,7 +131,46 @@ ReportResult make_report(const ReportOptions& o) {
   for (const OwnScene& s : own)
     if (s.native && !o.snapshots.empty())
       series.emplace_back(snapshot_files, o.snapshots, o.snapshot_every, s.scene.name + "-native", snapshot_time_step(s.scene), 0, o.cycles);
-  in.runs = run_all(work, o);
+  // Every run and every reading of the robustness study (reduced) are
+  // independent jobs: one pool, the costliest first.
+  RobustnessOptions ro;
+  ro.command = "maniac reproduce (reduced; maniac bench robustness for the full study)";
+  RobustnessStudy study(ro);
+  in.runs.resize(work.size());
+  std::vector<Job> jobs;
+  std::atomic<bool> cancel{false};
+  std::mutex progress_mutex;
+  double total = 0, done = 0;
+  for (std::size_t i = 0; i < work.size(); ++i) {
+    const std::string what = fmt::format("{} ({})", work[i].scene, work[i].profile);
+    const double cost = run_cost(work[i]);
+    total += cost;
+    jobs.push_back({work[i].program.empty() ? what : fmt::format("{}: {}", work[i].program, what), cost, [&, i, what] {
+                      RunRequest q = work[i];
+                      q.advance = [&](double units) {
+                        if (cancel) throw Cancelled();
+                        std::lock_guard<std::mutex> lock(progress_mutex);
+                        done += units;
+                        if (o.progress) o.progress(std::min(1.0, done / total), what);
+                      };
+                      in.runs[i] = execute(q);
+                    }});
+  }
+  for (std::size_t k = 0; k < study.readings(); ++k)
+    jobs.push_back({fmt::format("robustness reading {}", k + 1), kDoubleCycleCost * study.cycles(k), [&study, k] { study.run(k); }});
+  part("setting up the runs");
+  const std::vector<JobTime> ran = run_jobs(std::move(jobs), o.jobs, cancel, origin, [](const std::exception_ptr& e) {
+    try {
+      std::rethrow_exception(e);
+    } catch (const Cancelled&) {
+      return true;
+    } catch (...) {
+      return false;
+    }
+  });
+  result.work.insert(result.work.end(), ran.begin(), ran.end());
+  cpu = thread_cpu_seconds(), wall = steady_seconds() - origin;
+  const Robustness robustness = study.finish();
   // A scene no program runs: its picture from the native reference.
   std::vector<Picture> native;
   std::size_t next_series = first_native;
@@ -173,12 +183,7 @@ ReportResult make_report(const ReportOptions& o) {
     native.push_back({fmt::format("gas-{}.png", s.scene.name), g.png, g.width, g.height, figure_csv(snaps)});
   }
   for (SnapshotSeries& s : series) s.finish();
-
-  // The robustness study (reduced) first: Figure 1 draws its band.
-  RobustnessOptions ro;
-  ro.threads = std::max(1, o.jobs);
-  ro.command = "maniac reproduce (reduced; maniac bench robustness for the full study)";
-  const Robustness robustness = study_robustness(ro);
+  part("the robustness study's summary, the native pictures and the snapshots");
 
   // The pictures, then the text that shows them.
   std::vector<Picture> pictures = figure1_pictures(in, robustness);
@@ -188,9 +193,9 @@ ReportResult make_report(const ReportOptions& o) {
   std::map<std::string, int> tangled;
   const std::vector<Picture> gas = gas_pictures(in, tangled);
   pictures.insert(pictures.end(), gas.begin(), gas.end());
+  part("the pictures");
 
   // The sections first, into the body: the front matter's findings are made from their numbers.
-  ReportResult result;
   Document body;
   std::vector<std::string> programs;
   for (const HistoricalProgram* p : historical_programs())
@@ -229,6 +234,7 @@ ReportResult make_report(const ReportOptions& o) {
   std::map<std::string, std::string> by_name;
   for (const Picture& p : pictures) by_name[p.name] = p.png;
   const std::string md = to_markdown(doc), html = to_html(doc, by_name);
+  part("the text (sections, report.md, report.html)");
 
   // Everything is made; now the folder, as a whole: written beside the old
   // one and swapped in, so that a kill leaves the old report or the new one
@@ -246,6 +252,7 @@ ReportResult make_report(const ReportOptions& o) {
   files.emplace_back("report.md", md);
   replace_folder(o.out, files, is_report_file);
   snapshot_files.commit();
+  part("writing the files");
   result.files.insert(result.files.begin(), {path("report.md"), path("report.html")});
   result.markdown = md;
   result.document = std::move(doc);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/report/document.hpp"
+#include "sim/report/pool.hpp"
 
 namespace maniac::report {
 
@@ -88,6 +89,9 @@ struct ReportResult {
   SpeedFit fit;
   std::vector<std::string> findings;  // the front matter's box, a line each
   Document document;                  // what report.md and report.html were rendered from
+  // Each part of the job (a run, a reading of the robustness study, the
+  // pictures ...): its thread's CPU and its wall span from the job's start.
+  std::vector<JobTime> work;
 };
 
 ReportResult make_report(const ReportOptions& options);  // throws std::runtime_error / InputError

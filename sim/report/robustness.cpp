@@ -167,7 +167,7 @@ void evaluate(ReadingRun& run, double flow_time, bool positive1, bool positive2)
   run.measure[3] = turning_points(r, 0, at(kFigureEnd));
 }
 
-std::vector<Reading> readings(bool full) {
+std::vector<Reading> readings_of(bool full) {
   const Reading base;
   std::vector<Reading> out;
   if (!full) {
@@ -253,10 +253,30 @@ Finding find(const std::string& quantity, const std::vector<ReadingRun>& runs, d
 
 }  // namespace
 
-Robustness study_robustness(const RobustnessOptions& o) {
-  Robustness out;
-  out.flow_time = o.flow_time > 0 ? o.flow_time : (o.full ? 12.5 : 6.25);
-  out.command = o.command;
+RobustnessStudy::RobustnessStudy(const RobustnessOptions& o)
+    : p1_(sim::load_scene(home_path("sim/scenes/problem1.toml"))), p2_(sim::load_scene(home_path("sim/scenes/problem2.toml"))) {
+  out_.flow_time = o.flow_time > 0 ? o.flow_time : (o.full ? 12.5 : 6.25);
+  out_.command = o.command;
+  const std::vector<Reading> rs = readings_of(o.full);
+  out_.runs.resize(rs.size());
+  for (std::size_t k = 0; k < rs.size(); ++k) out_.runs[k].reading = rs[k];
+}
+
+double RobustnessStudy::cycles(std::size_t k) const { return 2 * out_.flow_time / out_.runs[k].reading.dt; }
+
+void RobustnessStudy::run(std::size_t k) {
+  ReadingRun& run = out_.runs[k];
+  const Reading& reading = run.reading;
+  bool pos1 = false, pos2 = false;
+  if (run_problem(reading.scene(p1_), out_.flow_time, run.ratio1, run.internal1, pos1, run.error) &&
+      run_problem(reading.scene(p2_), out_.flow_time, run.ratio2, run.internal2, pos2, run.error)) {
+    for (std::size_t i = 0; i < run.ratio1.size(); ++i) run.t.push_back(kGridDt * static_cast<double>(i + 1));
+    evaluate(run, out_.flow_time, pos1, pos2);
+  }
+}
+
+Robustness RobustnessStudy::finish() {
+  Robustness out = std::move(out_);
   out.statements = {
       {"One expects the ratio to be positive from the start: sidewise motions ensue (the initial irregularity of the boundary).",
        "E1 > 0 at every cycle from cycle 1 on, problems 1 and 2 (a flat surface keeps E1 = 0 for 18 cycles under the default tie rule, "
@@ -275,28 +295,6 @@ Robustness study_robustness(const RobustnessOptions& o) {
        "(Figure 1's 36 cycles at dt = 1/16); regular = at most one (it falls, or rises then falls, with no wiggle)",
        "turning points of problem 1's E1/E2 to t = 2.25"},
   };
-  const sim::Scene p1 = sim::load_scene(home_path("sim/scenes/problem1.toml"));
-  const sim::Scene p2 = sim::load_scene(home_path("sim/scenes/problem2.toml"));
-  const std::vector<Reading> rs = readings(o.full);
-  out.runs.resize(rs.size());
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t k; (k = next++) < rs.size();) {
-      ReadingRun& run = out.runs[k];
-      run.reading = rs[k];
-      bool pos1 = false, pos2 = false;
-      if (run_problem(rs[k].scene(p1), out.flow_time, run.ratio1, run.internal1, pos1, run.error) &&
-          run_problem(rs[k].scene(p2), out.flow_time, run.ratio2, run.internal2, pos2, run.error)) {
-        for (std::size_t i = 0; i < run.ratio1.size(); ++i) run.t.push_back(kGridDt * static_cast<double>(i + 1));
-        evaluate(run, out.flow_time, pos1, pos2);
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, o.threads); ++t) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
-
   const std::size_t ns = out.statements.size();
   out.overall.assign(ns, {});
   for (const auto& r : out.runs)
@@ -321,6 +319,19 @@ Robustness study_robustness(const RobustnessOptions& o) {
       find("problem 1's E1/E2 at the end", out.runs, [](const ReadingRun& r) { return r.at_end; }),
   };
   return out;
+}
+
+Robustness study_robustness(const RobustnessOptions& o) {
+  RobustnessStudy study(o);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t k; (k = next++) < study.readings();) study.run(k);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, o.threads); ++t) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  return study.finish();
 }
 
 void robustness_section(const Robustness& r, Document& doc) {

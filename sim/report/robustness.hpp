@@ -89,6 +89,22 @@ struct RobustnessOptions {
 // factor varied alone, dt from 1/32 to 1/8 (about 3 s of CPU).
 Robustness study_robustness(const RobustnessOptions& o);
 
+// The same study a reading at a time, for a caller that runs the readings
+// among its own jobs (maniac reproduce's pool): run(k) for every k, on any
+// threads (each reading writes only its own run), then finish() once.
+class RobustnessStudy {
+ public:
+  explicit RobustnessStudy(const RobustnessOptions& o);  // o.threads unused
+  std::size_t readings() const { return out_.runs.size(); }
+  double cycles(std::size_t k) const;  // reading k's cycles of the double model, both problems: its work
+  void run(std::size_t k);
+  Robustness finish();
+
+ private:
+  sim::Scene p1_, p2_;
+  Robustness out_;
+};
+
 struct Document;  // sim/report/document.hpp
 void robustness_section(const Robustness& r, Document& doc);  // the report's section
 std::string robustness_markdown(const Robustness& r);         // the same, alone (maniac bench robustness)
