@@ -116,7 +116,9 @@ JacobianRunResult run_jacobian(const Scene& scene, const std::string& profile, i
   const std::uint32_t xa = img.address("xarr"), ya = img.address("yarr");
 
   Jacobian40 model(layout);
-  JacobianRun dbl(scene);
+  Scene read_for_energies = scene;
+  read_for_energies.record.clear();  // the double method is read for E1, E2 and positions only
+  JacobianRun dbl(read_for_energies);
   int dbl_steps = 0;
   int sweeps_started = 0;
   CycleClock clock;
@@ -239,6 +241,19 @@ class JacobianProgram final : public HistoricalProgram {
     Scene s = scene;
     if (cycles >= 0) s.cycles = cycles;
     return jacobian_tape(s);
+  }
+  void run_models(const Scene& scene, int cycles, bool with_double) const override {
+    const int n = cycles < 0 ? scene.cycles : cycles;
+    Jacobian40 model(jacobian_layout(scene, n));
+    try {
+      while (!model.finished()) model.sweep();
+    } catch (const std::exception&) {  // the mesh tangled (or an overflow): the run ends there too
+    }
+    if (!with_double) return;
+    Scene read_for_energies = scene;
+    read_for_energies.record.clear();
+    JacobianRun dbl(read_for_energies);
+    for (int c = 1; c <= n && dbl.stopped().empty(); ++c) dbl.step(), (void)dbl.record();
   }
   ProgramRun run(const Scene& scene, const std::string& profile, const RunOptions& o) const override {
     ProgramRun r;

@@ -57,6 +57,18 @@ class MetropolisProgram final : public HistoricalProgram {
   void check(const Scene& scene) const override { (void)met40::layout(scene, scene.cycles); }
   Tape tape(const Scene& scene, int cycles, int) const override { return met40::tape(met40::layout(scene, cycles < 0 ? scene.cycles : cycles)); }
   ProgramRun run(const Scene& scene, const std::string& profile, const RunOptions& o) const override;
+  void run_models(const Scene& scene, int cycles, bool with_double) const override {
+    const int n = cycles < 0 ? scene.cycles : cycles;
+    const Layout lay = met40::layout(scene, n);
+    Model model(lay);
+    Reference ref(scene, lay);
+    for (int c = 1; c <= n; ++c) {
+      model.cycle();
+      if (with_double) ref.cycle();
+      model.close_cycle();
+      if (with_double) ref.close_cycle();
+    }
+  }
 };
 
 ProgramRun MetropolisProgram::run(const Scene& scene, const std::string& profile_name, const RunOptions& o) const {

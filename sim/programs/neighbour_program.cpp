@@ -96,9 +96,12 @@ Tape neighbour_tape(const Scene& scene, int cycles, int dump_every) {
 }
 
 Tape neighbour_tape(const Scene& scene, const NeighbourImage& program, int cycles, int dump_every) {
+  return neighbour_tape(scene, program, Fixed40Model(scene), cycles, dump_every);
+}
+
+Tape neighbour_tape(const Scene& scene, const NeighbourImage& program, const Fixed40Model& model, int cycles, int dump_every) {
   const NeighbourMap& M = program_map();
   const Geometry g = make_geometry(scene);
-  const Fixed40Model model(scene);  // the initial words and the 50 candidates
   const std::size_t n = model.x().size();
   check_scene(scene, g, n);
   const auto sym = [&](const char* name) { return program.symbol(name) ; };
@@ -247,7 +250,16 @@ ProgramComparison compare_neighbour(const Scene& scene_in, const std::string& pr
   NeighbourExtras local;
   NeighbourExtras& ex = extras ? *extras : local;
   const NeighbourImage program = assemble_neighbour();
-  const Tape tape = neighbour_tape(scene, program, cycles, 0);
+  // The models beside the machine are read for their words, E1, E2 and
+  // positions only: no diagnostic of the scene's is measured on them.
+  Scene fixed = scene;
+  fixed.precision = Precision::Fixed40;
+  fixed.record.clear();
+  Fixed40Model model(fixed);
+  const Tape tape = neighbour_tape(scene, program, model, cycles, 0);  // before the model's first step
+  Scene dbl = fixed;
+  dbl.precision = Precision::Double;
+  std::unique_ptr<Simulation> reference = with_double ? make_simulation(dbl) : nullptr;
   const Profile profile = neighbour_profile(profile_name, scene, &ex.profile_note);
 
   ProgramComparison out;
@@ -263,13 +275,6 @@ ProgramComparison compare_neighbour(const Scene& scene_in, const std::string& pr
   m.stop_at(program.slot("cycle_end"));
   const std::uint32_t e1_at = program.symbol("e1"), e2_at = program.symbol("e2"), cyc_at = program.symbol("cyc"),
                       ipt_at = program.symbol("ipt");
-
-  Scene fixed = scene;
-  fixed.precision = Precision::Fixed40;
-  Fixed40Model model(fixed);
-  Scene dbl = scene;
-  dbl.precision = Precision::Double;
-  std::unique_ptr<Simulation> reference = with_double ? make_simulation(dbl) : nullptr;
 
   const std::size_t n = model.x().size();
   Breakdown at_cycle0{};
@@ -384,6 +389,20 @@ class NeighbourProgram final : public HistoricalProgram {
     check_scene(scene, g, make_lattice(scene).state.size());
   }
   Tape tape(const Scene& scene, int cycles, int dump_every) const override { return neighbour_tape(scene, cycles, dump_every); }
+  void run_models(const Scene& scene, int cycles, bool with_double) const override {
+    Scene fixed = scene;
+    fixed.precision = Precision::Fixed40;
+    fixed.record.clear();
+    Fixed40Model model(fixed);
+    Scene dbl = fixed;
+    dbl.precision = Precision::Double;
+    std::unique_ptr<Simulation> reference = with_double ? make_simulation(dbl) : nullptr;
+    std::string stopped;
+    for (int c = 1; c <= (cycles < 0 ? scene.cycles : cycles); ++c) {
+      if (!step_models(model, reference.get(), stopped)) break;
+      if (reference) (void)reference->record();
+    }
+  }
   ProgramRun run(const Scene& scene, const std::string& profile, const RunOptions& o) const override {
     ProgramRun r;
     NeighbourExtras ex;

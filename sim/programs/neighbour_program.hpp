@@ -23,6 +23,7 @@
 namespace maniac::sim {
 
 struct State;      // sim/state.hpp
+class Fixed40Model;  // sim/fixed40.hpp (not included, for the same reason)
 struct SiteLists;  // sim/neighbours.hpp (not included: its sim::Image would hide maniac::Image here)
 
 // The assembled program (asm/programs/neighbour.mas); its memory map is its symbols.
@@ -43,6 +44,10 @@ std::uint32_t neighbour_drum_words(const Scene& scene);
 // Throws InputError when the scene asks for what the program does not do.
 Tape neighbour_tape(const Scene& scene, int cycles = -1, int dump_every = 0);
 Tape neighbour_tape(const Scene& scene, const NeighbourImage& program, int cycles = -1, int dump_every = 0);
+// The same from the scene's 40-bit model as constructed (cycle 0), which
+// holds the initial words and the candidates: a run beside the model makes
+// them once.
+Tape neighbour_tape(const Scene& scene, const NeighbourImage& program, const Fixed40Model& model, int cycles, int dump_every);
 
 // The printout read back: E1, E2 per cycle (from cycle 0), and the position dumps.
 struct NeighbourPrintout {

@@ -221,6 +221,18 @@ class NeighbourTightProgram final : public HistoricalProgram {
     return tight_tape(scene, assemble_tight(), cycles);
   }
   ProgramRun run(const Scene& scene, const std::string& profile, const RunOptions& o) const override;
+  void run_models(const Scene& scene, int cycles, bool with_double) const override {
+    Tight40Model model(scene);
+    Scene dbl = scene;
+    dbl.precision = Precision::Double;
+    dbl.record.clear();
+    std::unique_ptr<Simulation> reference = with_double ? make_simulation(dbl) : nullptr;
+    std::string stopped;
+    for (int c = 1; c <= (cycles < 0 ? scene.cycles : cycles); ++c) {
+      if (!step_models(model, reference.get(), stopped)) break;
+      if (reference) (void)reference->record();
+    }
+  }
 };
 
 ProgramRun NeighbourTightProgram::run(const Scene& scene, const std::string& profile_name, const RunOptions& o) const {
@@ -248,6 +260,7 @@ ProgramRun NeighbourTightProgram::run(const Scene& scene, const std::string& pro
                       ipt_at = program.address("ipt");
   Scene dbl = scene;
   dbl.precision = Precision::Double;
+  dbl.record.clear();  // read for E1, E2 and positions only
   std::unique_ptr<Simulation> reference = o.with_double ? make_simulation(dbl) : nullptr;
   const std::size_t n = model.points();
   const std::vector<Section> sections = sections_of(program.image.symbols);

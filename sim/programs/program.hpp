@@ -118,6 +118,11 @@ class HistoricalProgram {
   // cycles < 0: the scene's; dump_every > 0: positions printed every K cycles.
   virtual Tape tape(const Scene& scene, int cycles, int dump_every) const = 0;
   virtual ProgramRun run(const Scene& scene, const std::string& profile, const RunOptions& options) const = 0;
+  // The native models of run() alone, `cycles` cycles (< 0: the scene's):
+  // the 40-bit model and, with_double, the double reference, as run() steps
+  // them beside the machine, nothing read from them (the necessary work of a
+  // run besides the machine's, which `maniac reproduce --timings` measures).
+  virtual void run_models(const Scene& scene, int cycles, bool with_double) const = 0;
   // The cells joining the points, for a program whose points are a mesh's
   // corners (the pictures draw them and count the tangled ones); else none.
   virtual std::vector<MeshCell> mesh(const Scene&) const { return {}; }

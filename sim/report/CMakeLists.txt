@@ -14,6 +14,7 @@ add_library(maniac_report STATIC
   sections_inference.cpp
   robustness.cpp
   own_scenes.cpp
+  necessary.cpp
   pool.cpp
   report.cpp
 )

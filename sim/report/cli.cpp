@@ -10,6 +10,7 @@
 #include "emulator/cli.hpp"
 #include "emulator/files/input_error.hpp"
 #include "emulator/files/outputs.hpp"
+#include "sim/report/necessary.hpp"
 #include "sim/report/report.hpp"
 #include "sim/scene_cli.hpp"
 
@@ -51,6 +52,19 @@ void print_timings(const report::ReportResult& r, double wall, double cpu) {
   fmt::print("the parts: {:.2f} s of CPU; the process: {:.2f} s of CPU, {:.2f} s wall ({:.2f} cores busy)\n", sum, cpu, wall, cpu / wall);
 }
 
+// The job's necessary work, measured now, against what the job took.
+void print_necessary(const report::ReportOptions& o, const report::ReportResult& r, double wall, double cpu) {
+  const std::vector<report::NecessaryPart> parts = report::necessary_work(o, r);
+  fmt::print("\n{:<72} {:>8}\n", "necessary work (measured after the job, on one thread)", "CPU s");
+  double total = 0;
+  for (const report::NecessaryPart& p : parts) {
+    fmt::print("{:<72} {:8.3f}\n", p.what, p.cpu);
+    total += p.cpu;
+  }
+  fmt::print("necessary work: {:.2f} s of CPU; the job: {:.2f} s of CPU ({:.2f}x the necessary), {:.2f} s wall ({:.2f}x the necessary over 2 cores)\n",
+             total, cpu, cpu / total, wall, wall / (total / 2));
+}
+
 double process_cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
@@ -75,7 +89,8 @@ void register_report_commands(CLI::App& app) {
                             "Write the points of every run under the first profile to DIR every --snapshot-every cycles and at the end "
                             "(DIR/SCENE-PROGRAM-PROFILE.csv, _CCCCCC.vtp and .pvd for ParaView)");
   cmd->add_flag("--timings", *timings, "After the summary line, each part of the job (every run, every reading of the robustness study, the pictures, "
-                                       "the text) with its host CPU and wall span");
+                                       "the text) with its host CPU and wall span; then the job's necessary work, measured after it (each program on each scene once in the "
+                                       "emulator's fast loop, its native models once, the readings and the drawing as timed), and the ratios");
   cmd->footer("Example: maniac reproduce --out out\n"
               "         maniac reproduce --out mine --cycles 20 --profile maniac --scene my.toml --set gas.prominence_height=7 --snapshots snap");
   cmd->callback([o, timings] {
@@ -112,7 +127,11 @@ void register_report_commands(CLI::App& app) {
       const double wall = elapsed();
       fmt::print("wrote {} and {} ({} files) in {:.1f} s; emulator against the 40-bit model: {} words differ\n", r.files[0], r.files[1], r.files.size(),
                  wall, r.differing_words);
-      if (*timings) print_timings(r, wall, process_cpu_seconds());
+      if (*timings) {
+        const double cpu = process_cpu_seconds();
+        print_timings(r, wall, cpu);
+        print_necessary(options, r, wall, cpu);
+      }
       if (r.differing_words != 0) exit_with(1);
       if (r.stopped) exit_with(3);
     } catch (const CLI::Error&) {
