@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/grid_ring.hpp"
 #include "sim/parallel.hpp"
 
 namespace maniac::sim {
@@ -23,10 +24,13 @@ class Best {
  public:
   Best(int count, TieRule rule) : count_(static_cast<std::size_t>(count)), rule_(rule) { keys_.reserve(count_ + 1); }
   void clear() { keys_.clear(); }
-  void offer(const Key& k) {
+  // `twice`: the site may have been offered already (a periodic ghost and its
+  // original; without periodic sides every entry is a different site).
+  void offer(const Key& k, bool twice = true) {
     if (keys_.size() == count_ && !precedes(k, keys_.back(), rule_)) return;
-    for (const Key& have : keys_)
-      if (have.site == k.site) return;
+    if (twice)
+      for (const Key& have : keys_)
+        if (have.site == k.site) return;
     auto pos = std::upper_bound(keys_.begin(), keys_.end(), k, [this](const Key& a, const Key& b) { return precedes(a, b, rule_); });
     keys_.insert(pos, k);
     if (keys_.size() > count_) keys_.pop_back();
@@ -223,36 +227,39 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
       if (g.periodic_y) ghost_bound = std::min(ghost_bound, std::min(yi - g.bottom, g.top - yi) + margin);
       bool certified = false, past = false;
       for (int ring = 0;; ++ring) {
-        // Only the ring's cells inside the grid: a ring far past its edges costs nothing.
-        for (int gy = std::max(0, cy - ring); gy <= std::min(ny - 1, cy + ring); ++gy) {
-          const bool edge_row = gy == cy - ring || gy == cy + ring;
-          const int step = (edge_row || ring == 0) ? 1 : 2 * ring;
-          int gx = cx - ring;
-          if (gx < 0) gx += (-gx + step - 1) / step * step;  // the first in the grid
-          for (; gx <= std::min(nx - 1, cx + ring); gx += step) {
-            ++cells;
-            const int c = gy * nx + gx;
-            const std::int32_t first = grid.start[static_cast<std::size_t>(c)], stop = grid.start[static_cast<std::size_t>(c) + 1];
-            looked += stop - first;
-            for (std::int32_t e = first; e < stop; ++e) {
-              const Entry& en = grid.sorted[static_cast<std::size_t>(e)];
+        for_each_cell_of_ring(cx, cy, ring, nx, ny, [&](int gx, int gy) {
+          ++cells;
+          const int c = gy * nx + gx;
+          const std::int32_t first = grid.start[static_cast<std::size_t>(c)], stop = grid.start[static_cast<std::size_t>(c) + 1];
+          looked += stop - first;
+          for (std::int32_t e = first; e < stop; ++e) {
+            const Entry& en = grid.sorted[static_cast<std::size_t>(e)];
+            if (en.site == self) continue;
+            if (periodic) {
               // Most sites lose on the distance alone, measured from the entry's
               // own copy of the position; one quantum of slack so that no
               // rounding of this shortcut can reject a site the full key keeps.
               if (best.full()) {
-                double dx = en.x - xi, dy = en.y - yi;
-                if (g.periodic_x) dx = wrap_difference(dx, g.period_x);
-                if (g.periodic_y) dy = wrap_difference(dy, g.period_y);
+                double dx, dy;
+                difference(g, xi, yi, en.x, en.y, dx, dy);
                 const double raw = g.metric == Metric::Manhattan ? std::fabs(dx) + std::fabs(dy) : dx * dx + dy * dy;
                 if (raw > (best.last().primary + 1.0) * quantum) continue;
               }
-              if (en.site == self) continue;
-              // Without periodic sides an entry holds its site's exact position
-              // (computed by site_x/site_y), so the key needs no second look-up.
-              best.offer(periodic ? make_key(g, s, i, en.site) : key_at(g, xi, yi, en.x, en.y, en.site));
+              best.offer(make_key(g, s, i, en.site));
+              continue;
             }
+            // Without periodic sides an entry holds its site's exact position
+            // (computed by site_x/site_y), so its primary key is the one the
+            // full key would have: a site whose primary is above the count-th
+            // best's cannot rank ahead of it, and needs no full key.
+            if (best.full()) {
+              double dx, dy;
+              difference(g, xi, yi, en.x, en.y, dx, dy);
+              if (primary_of(g, dx, dy) > best.last().primary) continue;
+            }
+            best.offer(key_at(g, xi, yi, en.x, en.y, en.site), false);
           }
-        }
+        });
         // How far the searched square reaches on each side; a border cell
         // holds whatever lies past it.
         const double inf = std::numeric_limits<double>::infinity();

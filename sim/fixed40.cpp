@@ -157,30 +157,27 @@ Key40 Fixed40Model::key(int i, std::int32_t site) const {
           quantise(dy, length_places_), site};
 }
 
-// The program's way: eight passes over the 50 candidates, each taking the
-// best one not yet taken. The eight come out in rank order.
+// The program's way is eight passes over the 50 candidates, each taking the
+// best one not yet taken, so the eight come out in rank order; the rank is a
+// strict order (the site breaks the last tie), so a partial sort gives the
+// same eight in the same order with a sixth of the comparisons. Every key is
+// made first, in the candidates' order, so an overflow is met where it was.
 void Fixed40Model::choose_neighbours() {
   const int n = static_cast<int>(x_.size());
   const int count = scene_.neighbours;
   chosen_.width = count;
   chosen_.sites.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(count), -1);
   std::vector<Key40> keys(static_cast<std::size_t>(candidates_.width));
-  std::vector<char> taken(keys.size());
+  const TieRule rule = scene_.ties;
+  const auto by_rank = [rule](const Key40& a, const Key40& b) { return precedes40(a, b, rule); };
   for (int i = 0; i < n; ++i) {
     point_ = i;
     int offered = 0;
     for (int c = 0; c < candidates_.width; ++c)
       if (candidates_.of(i)[c] >= 0) keys[static_cast<std::size_t>(offered++)] = key(i, candidates_.of(i)[c]);
-    std::fill(taken.begin(), taken.end(), 0);
-    for (int pass = 0; pass < std::min(count, offered); ++pass) {
-      int best = -1;
-      for (int c = 0; c < offered; ++c)
-        if (!taken[static_cast<std::size_t>(c)] &&
-            (best < 0 || precedes40(keys[static_cast<std::size_t>(c)], keys[static_cast<std::size_t>(best)], scene_.ties)))
-          best = c;
-      taken[static_cast<std::size_t>(best)] = 1;
-      chosen_.of(i)[pass] = keys[static_cast<std::size_t>(best)].site;
-    }
+    const int take = std::min(count, offered);
+    std::partial_sort(keys.begin(), keys.begin() + take, keys.begin() + offered, by_rank);
+    for (int pass = 0; pass < take; ++pass) chosen_.of(i)[pass] = keys[static_cast<std::size_t>(pass)].site;
   }
   point_ = -1;
 }

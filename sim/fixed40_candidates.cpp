@@ -18,6 +18,7 @@
 #include <limits>
 
 #include "sim/fixed40.hpp"
+#include "sim/grid_ring.hpp"
 
 namespace maniac::sim {
 
@@ -157,23 +158,17 @@ void Fixed40Model::choose_candidates() {
     const int cx = static_cast<int>((xi - grid.x0) / grid.cell), cy = static_cast<int>((yi - grid.y0) / grid.cell);
     const std::int32_t self = i * images;
     for (int ring = 0;; ++ring) {
-      for (int gy = std::max(0, cy - ring); gy <= std::min(grid.ny - 1, cy + ring); ++gy) {
-        const bool edge_row = gy == cy - ring || gy == cy + ring;
-        const int step = (edge_row || ring == 0) ? 1 : 2 * ring;
-        int gx = cx - ring;
-        if (gx < 0) gx += (-gx + step - 1) / step * step;  // the first in the grid
-        for (; gx <= std::min(grid.nx - 1, cx + ring); gx += step) {
-          const auto c = static_cast<std::size_t>(gy) * static_cast<std::size_t>(grid.nx) + static_cast<std::size_t>(gx);
-          looked += grid.start[c + 1] - grid.start[c];
-          for (std::int32_t e = grid.start[c]; e < grid.start[c + 1]; ++e) {
-            const std::int32_t site = grid.sites[static_cast<std::size_t>(e)];
-            if (site == self) continue;
-            const auto s = static_cast<std::size_t>(site);
-            if (best.full() && rounded(std::abs(sx[s] - xi) + std::abs(sy[s] - yi)) > best.worst().l1) continue;
-            best.offer(key(i, site));
-          }
+      for_each_cell_of_ring(cx, cy, ring, grid.nx, grid.ny, [&](int gx, int gy) {
+        const auto c = static_cast<std::size_t>(gy) * static_cast<std::size_t>(grid.nx) + static_cast<std::size_t>(gx);
+        looked += grid.start[c + 1] - grid.start[c];
+        for (std::int32_t e = grid.start[c]; e < grid.start[c + 1]; ++e) {
+          const std::int32_t site = grid.sites[static_cast<std::size_t>(e)];
+          if (site == self) continue;
+          const auto s = static_cast<std::size_t>(site);
+          if (best.full() && rounded(std::abs(sx[s] - xi) + std::abs(sy[s] - yi)) > best.worst().l1) continue;
+          best.offer(key(i, site));
         }
-      }
+      });
       // The least |dx| + |dy| of a site outside the square (a side at the
       // grid's border has nothing beyond it).
       const std::int64_t left = cx - ring <= 0 ? kFar : xi - (grid.x0 + (cx - ring) * grid.cell) + 1;

@@ -96,25 +96,47 @@ inline double raw_primary(const Geometry& g, const State& s, int i, std::int32_t
   return g.metric == Metric::Manhattan ? std::fabs(dx) + std::fabs(dy) : dx * dx + dy * dy;
 }
 
-// The key of a site at (sx, sy) relative to a point at (xi, yi).
-inline Key key_at(const Geometry& g, double xi, double yi, double sx, double sy, std::int32_t site) {
-  double dx = sx - xi;
-  double dy = sy - yi;
+// The first key of a site at the difference (dx, dy), periodic sides
+// wrapped: what precedes compares first, so a site whose primary is above
+// another's count-th best's cannot rank among them whatever its other keys.
+// A run that has blown up (points at inf or nan) must still give an
+// ordering the sorts can rely on: such a site's primary is infinity.
+inline double primary_of(const Geometry& g, double dx, double dy) {
+  const double primary = quantise_primary(g, g.metric == Metric::Manhattan ? std::fabs(dx) + std::fabs(dy) : dx * dx + dy * dy);
+  return primary <= std::numeric_limits<double>::max() ? primary : std::numeric_limits<double>::infinity();
+}
+
+// The difference from a point at (xi, yi) to a site at (sx, sy), periodic sides wrapped.
+inline void difference(const Geometry& g, double xi, double yi, double sx, double sy, double& dx, double& dy) {
+  dx = sx - xi;
+  dy = sy - yi;
   if (g.periodic_x) dx = wrap_difference(dx, g.period_x);
   if (g.periodic_y) dy = wrap_difference(dy, g.period_y);
+}
+
+// The key of a site at (sx, sy) relative to a point at (xi, yi).
+inline Key key_at(const Geometry& g, double xi, double yi, double sx, double sy, std::int32_t site) {
+  double dx, dy;
+  difference(g, xi, yi, sx, sy, dx, dy);
   const double r2 = dx * dx + dy * dy;
   const double side = xi > g.axis ? 1.0 : (xi < g.axis ? -1.0 : 0.0);
-  double primary = quantise_primary(g, g.metric == Metric::Manhattan ? std::fabs(dx) + std::fabs(dy) : r2);
+  const double primary = primary_of(g, dx, dy);
   const double q = g.length_quantum;
-  // A run that has blown up (points at inf or nan) must still give an
-  // ordering the sorts can rely on: such a site ranks last, by index.
-  if (!(primary <= std::numeric_limits<double>::max())) return {std::numeric_limits<double>::infinity(), 0, 0, 0, 0, site, r2};
+  // A blown-up site ranks last, by index.
+  if (primary == std::numeric_limits<double>::infinity()) return {primary, 0, 0, 0, 0, site, r2};
   return {primary, nearest_whole(std::fmax(std::fabs(dx), std::fabs(dy)) / q), nearest_whole(r2 / g.area_quantum),
           nearest_whole(dx * side / q), nearest_whole(dy / q), site, r2};
 }
 
 inline Key make_key(const Geometry& g, const State& s, int i, std::int32_t site) {
   return key_at(g, s.x[static_cast<std::size_t>(i)], s.y[static_cast<std::size_t>(i)], site_x(g, s, site), site_y(g, s, site), site);
+}
+
+// The primary alone of site relative to point i (make_key's first key).
+inline double primary_key(const Geometry& g, const State& s, int i, std::int32_t site) {
+  double dx, dy;
+  difference(g, s.x[static_cast<std::size_t>(i)], s.y[static_cast<std::size_t>(i)], site_x(g, s, site), site_y(g, s, site), dx, dy);
+  return primary_of(g, dx, dy);
 }
 
 // The tie rule. Every component but the last is mirror-invariant, so mirror

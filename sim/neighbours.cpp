@@ -59,8 +59,16 @@ void choose_from_candidates(const Geometry& g, const State& s, const SiteLists& 
                             const SiteLists* kept) {
   out.width = count;
   out.sites.resize(s.size() * static_cast<std::size_t>(count));
-  std::vector<Key> keys(static_cast<std::size_t>(candidates.width));
+  const auto width = static_cast<std::size_t>(candidates.width);
+  std::vector<Key> keys(width);
   std::vector<Key> images;
+  std::vector<std::int32_t> offered(width);
+  std::vector<double> primary(width), lowest(width);
+  // Every site's position once (site_x and site_y divide the site by the
+  // image count), not once for each point that has it among its candidates.
+  const std::size_t sites = s.size() * static_cast<std::size_t>(g.image_count);
+  std::vector<double> at_x(sites), at_y(sites);
+  for (std::size_t k = 0; k < sites; ++k) at_x[k] = site_x(g, s, static_cast<std::int32_t>(k)), at_y[k] = site_y(g, s, static_cast<std::int32_t>(k));
   const auto rule = g.ties;
   const auto by_rank = [rule](const Key& a, const Key& b) { return precedes(a, b, rule); };
   for (int i = 0; i < static_cast<int>(s.size()); ++i) {
@@ -69,11 +77,37 @@ void choose_from_candidates(const Geometry& g, const State& s, const SiteLists& 
       for (int k = 0; k < kept->width; ++k)
         if (const std::int32_t site = kept->of(i)[k]; site >= 0 && g.image_of(site) != 0) images.push_back(make_key(g, s, i, site));
     const std::int32_t* c = candidates.of(i);
+    const double xi = s.x[static_cast<std::size_t>(i)], yi = s.y[static_cast<std::size_t>(i)];
     std::size_t n = 0;
     for (int k = 0; k < candidates.width; ++k)
-      if (c[k] >= 0 && (!kept || g.image_of(c[k]) == 0)) keys[n++] = make_key(g, s, i, c[k]);
+      if (c[k] >= 0 && (!kept || g.image_of(c[k]) == 0)) {
+        const auto site = static_cast<std::size_t>(c[k]);
+        double dx, dy;
+        difference(g, xi, yi, at_x[site], at_y[site], dx, dy);
+        offered[n] = c[k], primary[n] = primary_of(g, dx, dy), ++n;
+      }
     const std::size_t take = std::min<std::size_t>(n, static_cast<std::size_t>(count) - images.size());
-    std::partial_sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(take), keys.begin() + static_cast<std::ptrdiff_t>(n), by_rank);
+    // The primary key ranks first: only a candidate whose primary is at most
+    // the take-th smallest can be chosen, so only those get the whole key.
+    std::size_t m = 0;
+    if (take > 0) {
+      // The take smallest primaries, kept sorted (most candidates are not below the largest kept).
+      std::size_t have = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const double p = primary[k];
+        if (have == take && !(p < lowest[take - 1])) continue;
+        std::size_t at = have < take ? have++ : take - 1;
+        for (; at > 0 && p < lowest[at - 1]; --at) lowest[at] = lowest[at - 1];
+        lowest[at] = p;
+      }
+      const double bound = lowest[take - 1];
+      for (std::size_t k = 0; k < n; ++k)
+        if (primary[k] <= bound) {
+          const auto site = static_cast<std::size_t>(offered[k]);
+          keys[m++] = key_at(g, xi, yi, at_x[site], at_y[site], offered[k]);
+        }
+    }
+    std::partial_sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(take), keys.begin() + static_cast<std::ptrdiff_t>(m), by_rank);
     if (!images.empty()) {  // the kept images join the chosen points, in rank order
       std::copy(images.begin(), images.end(), keys.begin() + static_cast<std::ptrdiff_t>(take));
       std::sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(take + images.size()), by_rank);
