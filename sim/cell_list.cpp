@@ -45,6 +45,47 @@ class Best {
   std::vector<Key> keys_;
 };
 
+// The sites offered to a point without periodic sides, gathered by their
+// primary key alone: every entry is then a different site and holds the
+// site's exact position, so its primary is the one its whole key would have.
+// At a ring's end only the sites within the count-th smallest primary are
+// kept (no other can rank among the count: the primary ranks first), and
+// only they are given whole keys, into `best`, when the search is done:
+// Best keeps the same count as when every site was offered to it whole, and
+// the ring search stops at the same ring (full() and worst() are Best's).
+class Gathered {
+ public:
+  explicit Gathered(int count) : count_(static_cast<std::size_t>(count)) {}
+  void clear() { sites_.clear(), full_ = false; }
+  void offer(double primary, std::int32_t entry) {
+    if (!full_ || primary <= worst_) sites_.push_back({primary, entry});
+  }
+  void end_ring() {
+    if (sites_.size() < count_ || count_ == 0) return;
+    const auto nth = sites_.begin() + static_cast<std::ptrdiff_t>(count_ - 1);
+    std::nth_element(sites_.begin(), nth, sites_.end(), [](const Site& a, const Site& b) { return a.primary < b.primary; });
+    worst_ = nth->primary;
+    sites_.erase(std::partition(nth + 1, sites_.end(), [this](const Site& a) { return a.primary <= worst_; }), sites_.end());
+    full_ = true;
+  }
+  bool full() const { return full_; }
+  double worst() const { return worst_; }
+  template <class KeyOf>
+  void into(Best& best, KeyOf&& key_of) const {
+    for (const Site& site : sites_) best.offer(key_of(site.entry), false);
+  }
+
+ private:
+  struct Site {
+    double primary;
+    std::int32_t entry;
+  };
+  std::size_t count_;
+  std::vector<Site> sites_;
+  bool full_ = false;
+  double worst_ = 0;
+};
+
 // Cells of side `cell` from (x0, y0). An entry past the grid is kept in its
 // border cell, so a square of cells that touches a border holds everything
 // beyond that border too.
@@ -87,7 +128,7 @@ void clip_to_walls(const Geometry& g, double margin, double& x0, double& x1, dou
   if (std::max(y0, lo_y) <= std::min(y1, hi_y)) y0 = std::max(y0, lo_y), y1 = std::min(y1, hi_y);
 }
 
-Grid make_grid(const Geometry& g, const std::vector<Entry>& entries, int count, double margin) {
+Grid make_grid(const Geometry& g, const std::vector<Entry>& entries, double margin) {
   Grid grid;
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (const Entry& e : entries) {
@@ -98,9 +139,12 @@ Grid make_grid(const Geometry& g, const std::vector<Entry>& entries, int count, 
   }
   clip_to_walls(g, margin, x0, x1, y0, y1);
   // About six entries per cell, so one ring around a point's cell usually
-  // certifies its eight on a lattice.
+  // certifies its eight on a lattice; more neighbours take more rings, not
+  // larger cells (cells grown with the count, as they were, put the 1953
+  // scenes' 50 candidates in a grid of a few cells: every point looked at
+  // most entries, twice the work).
   const double area = std::max((x1 - x0) * (y1 - y0), 1e-300);
-  double cell = std::sqrt(area / static_cast<double>(entries.size()) * 6.0 * std::max(1.0, count / 8.0));
+  double cell = std::sqrt(area / static_cast<double>(entries.size()) * 6.0);
   if (!(cell > 0) || !std::isfinite(cell)) cell = 1.0;
   const auto cells_along = [&](double extent) {
     const double c = extent / cell;
@@ -200,7 +244,7 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
   const int n = static_cast<int>(s.size());
   out.width = count;
   out.sites.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(count));
-  const Grid grid = make_grid(g, make_entries(g, s, margin), count, margin);
+  const Grid grid = make_grid(g, make_entries(g, s, margin), margin);
   const int nx = grid.nx, ny = grid.ny;
   const double x0 = grid.x0, y0 = grid.y0, cell = grid.cell;
 
@@ -210,9 +254,11 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
   const bool periodic = g.periodic_x || g.periodic_y;
   parallel_for(threads, n, [&](int begin, int end) {
     Best best(count, g.ties);
+    Gathered gathered(count);
     long long looked = 0, cells = 0;
     for (int i = begin; i < end; ++i) {
       best.clear();
+      gathered.clear();
       const double xi = s.x[static_cast<std::size_t>(i)], yi = s.y[static_cast<std::size_t>(i)];
       const int cx = grid.column(xi), cy = grid.row(yi);
       const std::int32_t self = i * g.image_count;
@@ -248,18 +294,14 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
               best.offer(make_key(g, s, i, en.site));
               continue;
             }
-            // Without periodic sides an entry holds its site's exact position
-            // (computed by site_x/site_y), so its primary key is the one the
-            // full key would have: a site whose primary is above the count-th
-            // best's cannot rank ahead of it, and needs no full key.
-            if (best.full()) {
-              double dx, dy;
-              difference(g, xi, yi, en.x, en.y, dx, dy);
-              if (primary_of(g, dx, dy) > best.last().primary) continue;
-            }
-            best.offer(key_at(g, xi, yi, en.x, en.y, en.site), false);
+            double dx, dy;
+            difference(g, xi, yi, en.x, en.y, dx, dy);
+            gathered.offer(primary_of(g, dx, dy), e);
           }
         });
+        if (!periodic) gathered.end_ring();
+        const bool full = periodic ? best.full() : gathered.full();
+        const double worst = !full ? 0.0 : periodic ? best.last().primary : gathered.worst();
         // How far the searched square reaches on each side; a border cell
         // holds whatever lies past it.
         const double inf = std::numeric_limits<double>::infinity();
@@ -272,20 +314,25 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
         const double reach = std::min(square, ghost_bound);
         // Every site outside has a raw distance >= reach, so a quantised one >= bound.
         const double bound = reach == inf ? reach : quantise_primary(g, g.metric == Metric::Manhattan ? reach : reach * reach);
-        if (best.full() && best.last().primary < bound) {
+        if (full && worst < bound) {
           certified = true;
           break;
         }
         // Past the ghost margin more rings cannot certify: search the images.
-        if (best.full() && square >= ghost_bound) {
+        if (full && square >= ghost_bound) {
           past = true;
           break;
         }
         if (everything) {
-          past = best.full();
+          past = full;
           break;
         }
       }
+      if (!periodic && (certified || past))
+        gathered.into(best, [&](std::int32_t e) {
+          const Entry& en = grid.sorted[static_cast<std::size_t>(e)];
+          return key_at(g, xi, yi, en.x, en.y, en.site);
+        });
       std::int32_t* o = out.of(i);
       if (past) {
         ++past_margin;

@@ -20,7 +20,12 @@ double ghost_margin(const Scene& s) { return kGhostMargin * s.spacing; }
 void choose_candidates(NeighbourRun& r) {
   // The cell list ranks as the brute-force search does and gives the same
   // lists (sim/cell_list.hpp), in O(N) instead of O(N^2) (issue #20, D9).
-  r.search_work += nearest_by_cell_list(r.geometry, r.state, r.scene.candidates, r.candidates, 1, ghost_margin(r.scene)).looked_at;
+  // The ghost margin grown with the count-th candidate's reach (the area
+  // holding `count` points grows as count, its radius as the square root), so
+  // that few points near a wall need the search past the margin: only the
+  // speed depends on it.
+  const double margin = ghost_margin(r.scene) * std::max(1.0, std::sqrt(r.scene.candidates / 8.0));
+  r.search_work += nearest_by_cell_list(r.geometry, r.state, r.scene.candidates, r.candidates, 1, margin).looked_at;
   r.x_at_choice = r.state.x;
   r.y_at_choice = r.state.y;
   ++r.refreshes;
