@@ -40,7 +40,7 @@ std::vector<NecessaryPart> necessary_work(const ReportOptions& o, const ReportRe
   double readings = 0, drawing = 0;
   for (const JobTime& t : job.work) {
     if (t.what.rfind("robustness reading", 0) == 0) readings += t.cpu;
-    if (t.what == "the pictures") drawing += t.cpu;
+    if (t.what.rfind("the pictures", 0) == 0) drawing += t.cpu;
   }
   out.push_back({"the robustness study's readings (as the job ran them)", readings});
   out.push_back({"the pictures (as the job drew them)", drawing});

@@ -186,14 +186,29 @@ ReportResult make_report(const ReportOptions& o) {
   part("the robustness study's summary, the native pictures and the snapshots");
 
   // The pictures, then the text that shows them.
-  std::vector<Picture> pictures = figure1_pictures(in, robustness);
+  // Each picture is independent of the others: jobs again (a scene's gas
+  // picture is the costliest), put together in the report's order.
+  const std::vector<const Run*> shown = gas_scenes(in);
+  std::vector<Picture> figure1, time, plots, gas(shown.size());
+  std::vector<int> tangles(shown.size(), -1);
+  std::vector<Job> drawing = {{"the pictures: Figure 1", 2, [&] { figure1 = figure1_pictures(in, robustness); }},
+                              {"the pictures: machine time", 2, [&] { time = time_pictures(in); }},
+                              {"the pictures: neighbour changes and deviation", 1, [&] { plots = gas_plots(in); }}};
+  for (std::size_t k = 0; k < shown.size(); ++k)
+    drawing.push_back({fmt::format("the pictures: the gas of {}", shown[k]->scene_name), 4, [&, k] { gas[k] = gas_picture(*shown[k], tangles[k]); }});
+  std::atomic<bool> no_cancel{false};
+  const std::vector<JobTime> drawn = run_jobs(std::move(drawing), o.jobs, no_cancel, origin, [](const std::exception_ptr&) { return false; });
+  result.work.insert(result.work.end(), drawn.begin(), drawn.end());
+  cpu = thread_cpu_seconds(), wall = steady_seconds() - origin;
+  std::vector<Picture> pictures = figure1;
   pictures.insert(pictures.end(), native.begin(), native.end());
-  const std::vector<Picture> time = time_pictures(in);
   pictures.insert(pictures.end(), time.begin(), time.end());
   std::map<std::string, int> tangled;
-  const std::vector<Picture> gas = gas_pictures(in, tangled);
-  pictures.insert(pictures.end(), gas.begin(), gas.end());
-  part("the pictures");
+  for (std::size_t k = 0; k < shown.size(); ++k) {
+    pictures.push_back(std::move(gas[k]));
+    if (tangles[k] >= 0) tangled[shown[k]->scene_name] = tangles[k];
+  }
+  pictures.insert(pictures.end(), plots.begin(), plots.end());
 
   // The sections first, into the body: the front matter's findings are made from their numbers.
   Document body;

@@ -262,7 +262,12 @@ RobustnessStudy::RobustnessStudy(const RobustnessOptions& o)
   for (std::size_t k = 0; k < rs.size(); ++k) out_.runs[k].reading = rs[k];
 }
 
-double RobustnessStudy::cycles(std::size_t k) const { return 2 * out_.flow_time / out_.runs[k].reading.dt; }
+double RobustnessStudy::cycles(std::size_t k) const {
+  // A reading that chooses the candidates again when a point has moved does
+  // so nearly every cycle: about four cycles' work a cycle (reproduce --timings).
+  const Reading& r = out_.runs[k].reading;
+  return 2 * out_.flow_time / r.dt * (r.candidates == "moved" ? 4 : 1);
+}
 
 void RobustnessStudy::run(std::size_t k) {
   ReadingRun& run = out_.runs[k];

@@ -96,7 +96,7 @@ class RobustnessStudy {
  public:
   explicit RobustnessStudy(const RobustnessOptions& o);  // o.threads unused
   std::size_t readings() const { return out_.runs.size(); }
-  double cycles(std::size_t k) const;  // reading k's cycles of the double model, both problems: its work
+  double cycles(std::size_t k) const;  // reading k's work in cycles of the double model, both problems
   void run(std::size_t k);
   Robustness finish();
 

@@ -201,15 +201,30 @@ void figure1_section(const ReportInput& in, Document& doc, const std::vector<Pic
   for (const Check& c : check_statements(p1, p2)) doc.row({c.statement, c.criterion, c.numbers, "**" + c.verdict + "**"});
 }
 
+std::vector<const Run*> gas_scenes(const ReportInput& in) { return scenes_shown(in); }
+
+Picture gas_picture(const Run& r, int& tangled_cells) {
+  const std::vector<MeshCell> mesh = r.program->mesh(r.scene);
+  GasPicture g = render_gas(r.scene, mesh, r.snapshots, fmt::format("{}: {}", r.scene_name, r.program->info().picture.title));
+  tangled_cells = mesh.empty() ? -1 : g.tangled_cells;
+  return {fmt::format("gas-{}.png", r.scene_name), g.png, g.width, g.height, figure_csv(r.snapshots)};
+}
+
 std::vector<Picture> gas_pictures(const ReportInput& in, std::map<std::string, int>& tangled_cells) {
   std::vector<Picture> out;
-  const std::vector<const Run*> shown = scenes_shown(in);
-  for (const Run* r : shown) {
-    const std::vector<MeshCell> mesh = r->program->mesh(r->scene);
-    GasPicture g = render_gas(r->scene, mesh, r->snapshots, fmt::format("{}: {}", r->scene_name, r->program->info().picture.title));
-    out.push_back({fmt::format("gas-{}.png", r->scene_name), g.png, g.width, g.height, figure_csv(r->snapshots)});
-    if (!mesh.empty()) tangled_cells[r->scene_name] = g.tangled_cells;
+  for (const Run* r : scenes_shown(in)) {
+    int tangled = -1;
+    out.push_back(gas_picture(*r, tangled));
+    if (tangled >= 0) tangled_cells[r->scene_name] = tangled;
   }
+  const std::vector<Picture> plots = gas_plots(in);
+  out.insert(out.end(), plots.begin(), plots.end());
+  return out;
+}
+
+std::vector<Picture> gas_plots(const ReportInput& in) {
+  std::vector<Picture> out;
+  const std::vector<const Run*> shown = scenes_shown(in);
   {
     LinePlot plot;
     plot.title = "Neighbour relations changed per cycle (of each point's eight; profile " + in.profiles.front() + ")";
