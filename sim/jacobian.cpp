@@ -8,6 +8,7 @@
 #include <map>
 #include <utility>
 
+#include "sim/cell_list.hpp"
 #include "sim/neighbours.hpp"
 
 namespace maniac::sim {
@@ -275,7 +276,9 @@ Record JacobianRun::record() {
     out.min_distance = std::sqrt(best);
   }
   if (scene_.records(Diagnostic::MeshNeighbours)) {
-    const SiteLists now = nearest_by_brute_force(search_, s, 8);
+    // The cell list's lists are the brute-force search's (sim/cell_list.hpp), in O(N) a cycle, not O(N^2).
+    SiteLists now;
+    nearest_by_cell_list(search_, s, 8, now, 1, 4.0 * scene_.spacing);
     double all = 0, boundary = 0, interior = 0;
     int boundary_n = 0, interior_n = 0;
     for (int i = 0; i < static_cast<int>(s.size()); ++i) {

@@ -10,6 +10,7 @@
 #include "sim/cell_list.hpp"
 #include "sim/geometry.hpp"
 #include "sim/neighbours.hpp"
+#include "sim/plan.hpp"
 #include "sim/scene.hpp"
 #include "sim/state.hpp"
 
@@ -123,6 +124,24 @@ TEST(CellListWork, SearchPastTheMarginEqualsBruteForce) {
         EXPECT_EQ(stats.fallbacks, 0) << walls;
         expect_brute_force_lists(sc, st, lists);
       }
+}
+
+// The 1953 scenes' 50 candidates, as the double model chooses them (its
+// set-up, and again each cycle in the robustness study's reading "candidates
+// moved"). With cells grown with the count and the margin of the eight's
+// search, problem 1's grid was a few cells: every point looked at 640 entries
+// at set-up (some 1,200 once the gas has moved), and half the points searched
+// past the margin. Now about 150, and the lists the brute-force search's.
+TEST(CellListWork, TheProblemsFiftyCandidatesLookAtAFewCells) {
+  for (const char* name : {"problem1", "problem2"}) {
+    const Scene sc = load_scene(home_path(std::string("sim/scenes/") + name + ".toml"));
+    ASSERT_EQ(sc.candidates, 50);
+    const NeighbourPlan plan(sc);
+    const State& st = plan.run().state;
+    EXPECT_LT(static_cast<double>(plan.run().search_work) / static_cast<double>(st.size()), 300.0) << name;
+    const SiteLists brute = nearest_by_brute_force(make_geometry(sc), st, sc.candidates);
+    EXPECT_EQ(plan.run().candidates.sites, brute.sites) << name;
+  }
 }
 
 // Found by fuzz_scene (tests/fuzz/scene/timeout_one_row_more_candidates_than_sites.toml):
