@@ -122,6 +122,32 @@ TEST_F(ThreeCycles, WritesEveryFileAndNothingElse) {
   EXPECT_DOUBLE_EQ(shares_->back(), 1.0);
 }
 
+// Every run and every reading of the robustness study is a job of one pool,
+// the costliest first: the readings no longer wait for the last run (they ran
+// after every run had ended, on their own threads), and each part is timed.
+TEST_F(ThreeCycles, EveryPartIsAJobOfOnePoolAndTimed) {
+  const std::vector<JobTime>& work = result_->work;
+  int runs = 0, readings = 0, pictures = 0;
+  double last_run_end = 0, first_reading_start = 1e300;
+  for (const JobTime& t : work) {
+    EXPECT_LE(t.start, t.end) << t.what;
+    EXPECT_GE(t.cpu, 0.0) << t.what;
+    if (t.what.rfind("robustness reading", 0) == 0) {
+      ++readings;
+      first_reading_start = std::min(first_reading_start, t.start);
+    } else if (t.what.find(": ") != std::string::npos && t.what.find('(') != std::string::npos && t.what.rfind("the pictures", 0) != 0) {
+      ++runs;
+      last_run_end = std::max(last_run_end, t.end);
+    } else if (t.what.rfind("the pictures", 0) == 0) {
+      ++pictures;
+    }
+  }
+  EXPECT_EQ(runs, 12);      // four programs' six scenes, two profiles
+  EXPECT_EQ(readings, 12);  // the reduced study
+  EXPECT_GE(pictures, 6);
+  EXPECT_LT(first_reading_start, last_run_end);
+}
+
 TEST_F(ThreeCycles, PicturesDecodeAtTheirSizes) {
   for (const ReportImage& im : result_->images) {
     const std::string png = read_file((*dir_ / im.name).string());
