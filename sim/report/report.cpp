@@ -47,9 +47,10 @@ struct Cancelled : std::runtime_error {
 
 // A double-precision cycle of problem 1 or 2 (a robustness reading's step)
 // against a cycle of the straightforward neighbour program on the emulator,
-// run_cost's unit: about 0.012 by `maniac reproduce --timings` (a reading's
-// CPU over its cycles, a neighbour run's over its 101). Only the order of the
-// jobs depends on it.
+// run_cost's unit: a reading's CPU over its cycles against a neighbour run's
+// over its 101 (`maniac reproduce --timings`) was 0.012 on 738a6bb and 0.005
+// once the double model's search got cheaper; it grows again as the emulated
+// run gets cheaper. Only the order of the jobs depends on it.
 constexpr double kDoubleCycleCost = 0.012;
 
 // The output folder can be made or replaced: checked before any run, so that

@@ -58,13 +58,12 @@ std::vector<Figure1Row> figure1_rows(const Run& problem1, const Run& problem2, i
 std::vector<Picture> figure1_pictures(const ReportInput& in, const Robustness& robustness);
 void figure1_section(const ReportInput& in, Document& doc, const std::vector<Picture>& pictures, const Robustness& robustness,
                      ReportResult& result);
-// The gas of every scene (its first program's run), the neighbour changes and the deviation from double.
-// tangled_cells: the cells drawn tangled in each scene's panels, for a scene whose program has a mesh only.
-std::vector<Picture> gas_pictures(const ReportInput& in, std::map<std::string, int>& tangled_cells);
-// The same in parts, for report.cpp to draw on its threads: the scenes shown
-// (the first program's run of each, under the first profile), one scene's
-// picture (tangled_cells -1 when its program has no mesh), and the two plots
-// over every scene (neighbour changes, the deviation from double).
+// The gas of every scene (its first program's run), the neighbour changes and
+// the deviation from double, in parts for report.cpp to draw on its threads:
+// the scenes shown (the first program's run of each, under the first
+// profile), one scene's picture (tangled_cells: the cells drawn tangled in
+// its panels, -1 when its program has no mesh), and the two plots over every
+// scene (neighbour changes, the deviation from double).
 std::vector<const Run*> gas_scenes(const ReportInput& in);
 Picture gas_picture(const Run& run, int& tangled_cells);
 std::vector<Picture> gas_plots(const ReportInput& in);

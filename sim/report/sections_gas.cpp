@@ -210,18 +210,6 @@ Picture gas_picture(const Run& r, int& tangled_cells) {
   return {fmt::format("gas-{}.png", r.scene_name), g.png, g.width, g.height, figure_csv(r.snapshots)};
 }
 
-std::vector<Picture> gas_pictures(const ReportInput& in, std::map<std::string, int>& tangled_cells) {
-  std::vector<Picture> out;
-  for (const Run* r : scenes_shown(in)) {
-    int tangled = -1;
-    out.push_back(gas_picture(*r, tangled));
-    if (tangled >= 0) tangled_cells[r->scene_name] = tangled;
-  }
-  const std::vector<Picture> plots = gas_plots(in);
-  out.insert(out.end(), plots.begin(), plots.end());
-  return out;
-}
-
 std::vector<Picture> gas_plots(const ReportInput& in) {
   std::vector<Picture> out;
   const std::vector<const Run*> shown = scenes_shown(in);
