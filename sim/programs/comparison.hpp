@@ -44,5 +44,9 @@ struct ProgramComparison {
 
 // FNV-1a over the 40-bit patterns: a short fingerprint of a machine state.
 std::uint64_t state_checksum(const std::vector<Word>& words);
+// The same of words[0, n) continued from `h` (the checksum so far; the start:
+// kChecksumStart): a state in two pieces, memory then drum, without copying them into one.
+inline constexpr std::uint64_t kChecksumStart = 0xcbf29ce484222325ull;
+std::uint64_t state_checksum(const Word* words, std::size_t n, std::uint64_t h);
 
 }  // namespace maniac::sim

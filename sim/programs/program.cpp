@@ -82,9 +82,8 @@ void CycleClock::close(const Machine& m, std::size_t drum_words, CycleComparison
   c.machine_time = m.clock - clock_;
   c.orders = m.orders - orders_;
   restart(m);
-  std::vector<Word> words(m.memory.begin(), m.memory.end());
-  words.insert(words.end(), m.drum.words.begin(), m.drum.words.begin() + static_cast<std::ptrdiff_t>(std::min(drum_words, m.drum.words.size())));
-  c.state_checksum = state_checksum(words);
+  const std::uint64_t memory = state_checksum(m.memory.data(), m.memory.size(), kChecksumStart);
+  c.state_checksum = state_checksum(m.drum.words.data(), std::min(drum_words, m.drum.words.size()), memory);
 }
 
 void append_loader_block(std::vector<Word>& tape, std::uint32_t address, const std::vector<Word>& words, Word drum_control) {
