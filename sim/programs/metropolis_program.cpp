@@ -100,7 +100,7 @@ ProgramRun MetropolisProgram::run(const Scene& scene, const std::string& profile
   }
   r.setup_time = m->clock;
   const Breakdown at_run0 = m->breakdown();
-  CycleClock clock;
+  CycleClock clock(o.checksums);
   clock.restart(*m);
 
   Model model(lay);

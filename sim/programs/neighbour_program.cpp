@@ -278,7 +278,7 @@ ProgramComparison compare_neighbour(const Scene& scene_in, const std::string& pr
 
   const std::size_t n = model.x().size();
   Breakdown at_cycle0{};
-  CycleClock clock;
+  CycleClock clock(ex.checksums);
   const std::vector<Section> sections = sections_of(program.image.symbols);
 
   for (int c = 0; c <= cycles; ++c) {
@@ -406,6 +406,7 @@ class NeighbourProgram final : public HistoricalProgram {
   ProgramRun run(const Scene& scene, const std::string& profile, const RunOptions& o) const override {
     ProgramRun r;
     NeighbourExtras ex;
+    ex.checksums = o.checksums;
     if (o.on_cycle)
       ex.on_cycle = [&](int c, const State& machine, const SiteLists& chosen) { o.on_cycle(CycleView{c, machine, &chosen}); };
     r.comparison = compare_neighbour(scene, profile, o.cycles, &ex, o.with_double);

@@ -99,6 +99,7 @@ struct NeighbourExtras {
   // point chose (the 40-bit model's lists: the machine's state matches the
   // model's word for word, which the comparison checks).
   std::function<void(int cycle, const State& machine, const SiteLists& chosen)> on_cycle;
+  bool checksums = true;  // each cycle's state checksum (RunOptions::checksums)
 };
 
 // Runs the program under `profile` with read-around checking at the

@@ -264,7 +264,7 @@ ProgramRun NeighbourTightProgram::run(const Scene& scene, const std::string& pro
   std::unique_ptr<Simulation> reference = o.with_double ? make_simulation(dbl) : nullptr;
   const std::size_t n = model.points();
   const std::vector<Section> sections = sections_of(program.image.symbols);
-  CycleClock clock;
+  CycleClock clock(o.checksums);
   Breakdown at_cycle0{};
   for (int c = 0; c <= cycles; ++c) {
     if (c > 0 && !step_models(model, reference.get(), r.stopped)) break;

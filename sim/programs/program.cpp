@@ -82,6 +82,7 @@ void CycleClock::close(const Machine& m, std::size_t drum_words, CycleComparison
   c.machine_time = m.clock - clock_;
   c.orders = m.orders - orders_;
   restart(m);
+  if (!checksums_) return;
   const std::uint64_t memory = state_checksum(m.memory.data(), m.memory.size(), kChecksumStart);
   c.state_checksum = state_checksum(m.drum.words.data(), std::min(drum_words, m.drum.words.size()), memory);
 }

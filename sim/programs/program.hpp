@@ -90,6 +90,9 @@ struct RunOptions {
   int cycles = -1;           // < 0: the scene's
   bool with_double = true;   // run the double reference beside (the report's deviation)
   std::function<void(const CycleView&)> on_cycle;  // after every cycle, from cycle 0
+  // Each cycle's state checksum (CycleComparison::state_checksum: the golden
+  // traces'); false for a caller that reads none (the report), 0 then.
+  bool checksums = true;
 };
 
 struct ProgramRun {
@@ -155,12 +158,15 @@ std::unique_ptr<Machine> program_machine(const AssembledProgram& program, const 
 // call, and the checksum of the memory and the first `drum_words` drum words.
 class CycleClock {
  public:
+  // checksums false: no state checksum (0), for a caller that reads none.
+  explicit CycleClock(bool checksums = true) : checksums_(checksums) {}
   void close(const Machine& m, std::size_t drum_words, CycleComparison& c);
   void restart(const Machine& m) { clock_ = m.clock, orders_ = m.orders; }
 
  private:
   Nanoseconds clock_ = 0;
   std::uint64_t orders_ = 0;
+  bool checksums_;
 };
 
 // A block for the loader both neighbour programs read from their tapes: a

@@ -87,6 +87,7 @@ Run execute(const RunRequest& q) {
   RunOptions o;
   o.cycles = q.cycles;
   o.with_double = q.with_double;
+  o.checksums = false;  // the report reads no state checksum
   o.on_cycle = [&](const CycleView& v) {
     if (wanted(q, v.cycle)) r.snapshots.push_back({v.cycle, v.machine, ""});
     if (!q.snapshot_cycles.empty()) last = Snapshot{v.cycle, v.machine, ""};

@@ -89,6 +89,23 @@ TEST(MetropolisProgram, WordForWordUnderBothProfiles) {
   }
 }
 
+// The report reads no state checksum and asks for none (RunOptions::checksums):
+// the run is the same but for them; every caller else gets them.
+TEST(MetropolisProgram, AChecksumOnlyWhenAsked) {
+  const Scene s = short_scene(4, 2);
+  RunOptions without;
+  without.checksums = false;
+  const ProgramRun a = historical_program("metropolis").run(s, "maniac", {});
+  const ProgramRun b = historical_program("metropolis").run(s, "maniac", without);
+  ASSERT_EQ(a.comparison.cycles.size(), b.comparison.cycles.size());
+  for (std::size_t k = 0; k < a.comparison.cycles.size(); ++k) {
+    EXPECT_NE(a.comparison.cycles[k].state_checksum, 0u);
+    EXPECT_EQ(b.comparison.cycles[k].state_checksum, 0u);
+    EXPECT_EQ(a.comparison.cycles[k].e1, b.comparison.cycles[k].e1);
+    EXPECT_EQ(a.comparison.cycles[k].machine_time, b.comparison.cycles[k].machine_time);
+  }
+}
+
 TEST(MetropolisProgram, ThePeriodicBoxIsTheAddersWrapAround) {
   // Why the driver clears stop_on_overflow: with the stop on, the machine
   // stops at its first wrap (the far mark, the far-above test and the moves
