@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/grid_ring.hpp"
 #include "sim/parallel.hpp"
 
 namespace maniac::sim {
@@ -23,10 +24,13 @@ class Best {
  public:
   Best(int count, TieRule rule) : count_(static_cast<std::size_t>(count)), rule_(rule) { keys_.reserve(count_ + 1); }
   void clear() { keys_.clear(); }
-  void offer(const Key& k) {
+  // `twice`: the site may have been offered already (a periodic ghost and its
+  // original; without periodic sides every entry is a different site).
+  void offer(const Key& k, bool twice = true) {
     if (keys_.size() == count_ && !precedes(k, keys_.back(), rule_)) return;
-    for (const Key& have : keys_)
-      if (have.site == k.site) return;
+    if (twice)
+      for (const Key& have : keys_)
+        if (have.site == k.site) return;
     auto pos = std::upper_bound(keys_.begin(), keys_.end(), k, [this](const Key& a, const Key& b) { return precedes(a, b, rule_); });
     keys_.insert(pos, k);
     if (keys_.size() > count_) keys_.pop_back();
@@ -39,6 +43,47 @@ class Best {
   std::size_t count_;
   TieRule rule_;
   std::vector<Key> keys_;
+};
+
+// The sites offered to a point without periodic sides, gathered by their
+// primary key alone: every entry is then a different site and holds the
+// site's exact position, so its primary is the one its whole key would have.
+// At a ring's end only the sites within the count-th smallest primary are
+// kept (no other can rank among the count: the primary ranks first), and
+// only they are given whole keys, into `best`, when the search is done:
+// Best keeps the same count as when every site was offered to it whole, and
+// the ring search stops at the same ring (full() and worst() are Best's).
+class Gathered {
+ public:
+  explicit Gathered(int count) : count_(static_cast<std::size_t>(count)) {}
+  void clear() { sites_.clear(), full_ = false; }
+  void offer(double primary, std::int32_t entry) {
+    if (!full_ || primary <= worst_) sites_.push_back({primary, entry});
+  }
+  void end_ring() {
+    if (sites_.size() < count_ || count_ == 0) return;
+    const auto nth = sites_.begin() + static_cast<std::ptrdiff_t>(count_ - 1);
+    std::nth_element(sites_.begin(), nth, sites_.end(), [](const Site& a, const Site& b) { return a.primary < b.primary; });
+    worst_ = nth->primary;
+    sites_.erase(std::partition(nth + 1, sites_.end(), [this](const Site& a) { return a.primary <= worst_; }), sites_.end());
+    full_ = true;
+  }
+  bool full() const { return full_; }
+  double worst() const { return worst_; }
+  template <class KeyOf>
+  void into(Best& best, KeyOf&& key_of) const {
+    for (const Site& site : sites_) best.offer(key_of(site.entry), false);
+  }
+
+ private:
+  struct Site {
+    double primary;
+    std::int32_t entry;
+  };
+  std::size_t count_;
+  std::vector<Site> sites_;
+  bool full_ = false;
+  double worst_ = 0;
 };
 
 // Cells of side `cell` from (x0, y0). An entry past the grid is kept in its
@@ -83,7 +128,7 @@ void clip_to_walls(const Geometry& g, double margin, double& x0, double& x1, dou
   if (std::max(y0, lo_y) <= std::min(y1, hi_y)) y0 = std::max(y0, lo_y), y1 = std::min(y1, hi_y);
 }
 
-Grid make_grid(const Geometry& g, const std::vector<Entry>& entries, int count, double margin) {
+Grid make_grid(const Geometry& g, const std::vector<Entry>& entries, double margin) {
   Grid grid;
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (const Entry& e : entries) {
@@ -94,9 +139,12 @@ Grid make_grid(const Geometry& g, const std::vector<Entry>& entries, int count, 
   }
   clip_to_walls(g, margin, x0, x1, y0, y1);
   // About six entries per cell, so one ring around a point's cell usually
-  // certifies its eight on a lattice.
+  // certifies its eight on a lattice; more neighbours take more rings, not
+  // larger cells (cells grown with the count, as they were, put the 1953
+  // scenes' 50 candidates in a grid of a few cells: every point looked at
+  // most entries, twice the work).
   const double area = std::max((x1 - x0) * (y1 - y0), 1e-300);
-  double cell = std::sqrt(area / static_cast<double>(entries.size()) * 6.0 * std::max(1.0, count / 8.0));
+  double cell = std::sqrt(area / static_cast<double>(entries.size()) * 6.0);
   if (!(cell > 0) || !std::isfinite(cell)) cell = 1.0;
   const auto cells_along = [&](double extent) {
     const double c = extent / cell;
@@ -196,7 +244,7 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
   const int n = static_cast<int>(s.size());
   out.width = count;
   out.sites.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(count));
-  const Grid grid = make_grid(g, make_entries(g, s, margin), count, margin);
+  const Grid grid = make_grid(g, make_entries(g, s, margin), margin);
   const int nx = grid.nx, ny = grid.ny;
   const double x0 = grid.x0, y0 = grid.y0, cell = grid.cell;
 
@@ -206,9 +254,11 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
   const bool periodic = g.periodic_x || g.periodic_y;
   parallel_for(threads, n, [&](int begin, int end) {
     Best best(count, g.ties);
+    Gathered gathered(count);
     long long looked = 0, cells = 0;
     for (int i = begin; i < end; ++i) {
       best.clear();
+      gathered.clear();
       const double xi = s.x[static_cast<std::size_t>(i)], yi = s.y[static_cast<std::size_t>(i)];
       const int cx = grid.column(xi), cy = grid.row(yi);
       const std::int32_t self = i * g.image_count;
@@ -223,36 +273,35 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
       if (g.periodic_y) ghost_bound = std::min(ghost_bound, std::min(yi - g.bottom, g.top - yi) + margin);
       bool certified = false, past = false;
       for (int ring = 0;; ++ring) {
-        // Only the ring's cells inside the grid: a ring far past its edges costs nothing.
-        for (int gy = std::max(0, cy - ring); gy <= std::min(ny - 1, cy + ring); ++gy) {
-          const bool edge_row = gy == cy - ring || gy == cy + ring;
-          const int step = (edge_row || ring == 0) ? 1 : 2 * ring;
-          int gx = cx - ring;
-          if (gx < 0) gx += (-gx + step - 1) / step * step;  // the first in the grid
-          for (; gx <= std::min(nx - 1, cx + ring); gx += step) {
-            ++cells;
-            const int c = gy * nx + gx;
-            const std::int32_t first = grid.start[static_cast<std::size_t>(c)], stop = grid.start[static_cast<std::size_t>(c) + 1];
-            looked += stop - first;
-            for (std::int32_t e = first; e < stop; ++e) {
-              const Entry& en = grid.sorted[static_cast<std::size_t>(e)];
+        for_each_cell_of_ring(cx, cy, ring, nx, ny, [&](int gx, int gy) {
+          ++cells;
+          const int c = gy * nx + gx;
+          const std::int32_t first = grid.start[static_cast<std::size_t>(c)], stop = grid.start[static_cast<std::size_t>(c) + 1];
+          looked += stop - first;
+          for (std::int32_t e = first; e < stop; ++e) {
+            const Entry& en = grid.sorted[static_cast<std::size_t>(e)];
+            if (en.site == self) continue;
+            if (periodic) {
               // Most sites lose on the distance alone, measured from the entry's
               // own copy of the position; one quantum of slack so that no
               // rounding of this shortcut can reject a site the full key keeps.
               if (best.full()) {
-                double dx = en.x - xi, dy = en.y - yi;
-                if (g.periodic_x) dx = wrap_difference(dx, g.period_x);
-                if (g.periodic_y) dy = wrap_difference(dy, g.period_y);
+                double dx, dy;
+                difference(g, xi, yi, en.x, en.y, dx, dy);
                 const double raw = g.metric == Metric::Manhattan ? std::fabs(dx) + std::fabs(dy) : dx * dx + dy * dy;
                 if (raw > (best.last().primary + 1.0) * quantum) continue;
               }
-              if (en.site == self) continue;
-              // Without periodic sides an entry holds its site's exact position
-              // (computed by site_x/site_y), so the key needs no second look-up.
-              best.offer(periodic ? make_key(g, s, i, en.site) : key_at(g, xi, yi, en.x, en.y, en.site));
+              best.offer(make_key(g, s, i, en.site));
+              continue;
             }
+            double dx, dy;
+            difference(g, xi, yi, en.x, en.y, dx, dy);
+            gathered.offer(primary_of(g, dx, dy), e);
           }
-        }
+        });
+        if (!periodic) gathered.end_ring();
+        const bool full = periodic ? best.full() : gathered.full();
+        const double worst = !full ? 0.0 : periodic ? best.last().primary : gathered.worst();
         // How far the searched square reaches on each side; a border cell
         // holds whatever lies past it.
         const double inf = std::numeric_limits<double>::infinity();
@@ -265,20 +314,25 @@ CellListStats nearest_by_cell_list(const Geometry& g, const State& s, int count,
         const double reach = std::min(square, ghost_bound);
         // Every site outside has a raw distance >= reach, so a quantised one >= bound.
         const double bound = reach == inf ? reach : quantise_primary(g, g.metric == Metric::Manhattan ? reach : reach * reach);
-        if (best.full() && best.last().primary < bound) {
+        if (full && worst < bound) {
           certified = true;
           break;
         }
         // Past the ghost margin more rings cannot certify: search the images.
-        if (best.full() && square >= ghost_bound) {
+        if (full && square >= ghost_bound) {
           past = true;
           break;
         }
         if (everything) {
-          past = best.full();
+          past = full;
           break;
         }
       }
+      if (!periodic && (certified || past))
+        gathered.into(best, [&](std::int32_t e) {
+          const Entry& en = grid.sorted[static_cast<std::size_t>(e)];
+          return key_at(g, xi, yi, en.x, en.y, en.site);
+        });
       std::int32_t* o = out.of(i);
       if (past) {
         ++past_margin;
