@@ -505,7 +505,7 @@ TEST(Findings, FollowTheNumbers) {
   r.fit.f_alone = 1.9, r.fit.rms_alone = 0.67, r.fit.f = 0.52, r.fit.c = 138, r.fit.rms = 0.12;
   Robustness rob;
   rob.runs.resize(20);
-  rob.statements = {{"It starts positive: sidewise", ""}, {"Then downward.", ""}, {"It rises again", ""}, {"Regular (Figure 1)", ""}};
+  rob.statements = {{"It starts positive: sidewise", "", ""}, {"Then downward.", "", ""}, {"It rises again", "", ""}, {"Regular (Figure 1)", "", ""}};
   rob.overall = {{20, 20}, {3, 20}, {0, 20}, {20, 20}};
   rob.findings = {{"time of the minimum", 2.0, 1.0, 3.0, ""}, {"the smallest E1/E2", 0.50, 0.49, 0.52, "dt"}};
   const auto line = [&](std::size_t k) { return findings_lines(r, rob, "maniac").at(k); };
