@@ -90,6 +90,9 @@ struct RunOptions {
   int cycles = -1;           // < 0: the scene's
   bool with_double = true;   // run the double reference beside (the report's deviation)
   std::function<void(const CycleView&)> on_cycle;  // after every cycle, from cycle 0
+  // Each cycle's state checksum (CycleComparison::state_checksum: the golden
+  // traces'); false for a caller that reads none (the report), 0 then.
+  bool checksums = true;
 };
 
 struct ProgramRun {
@@ -118,6 +121,11 @@ class HistoricalProgram {
   // cycles < 0: the scene's; dump_every > 0: positions printed every K cycles.
   virtual Tape tape(const Scene& scene, int cycles, int dump_every) const = 0;
   virtual ProgramRun run(const Scene& scene, const std::string& profile, const RunOptions& options) const = 0;
+  // The native models of run() alone, `cycles` cycles (< 0: the scene's):
+  // the 40-bit model and, with_double, the double reference, as run() steps
+  // them beside the machine, nothing read from them (the necessary work of a
+  // run besides the machine's, which `maniac reproduce --timings` measures).
+  virtual void run_models(const Scene& scene, int cycles, bool with_double) const = 0;
   // The cells joining the points, for a program whose points are a mesh's
   // corners (the pictures draw them and count the tangled ones); else none.
   virtual std::vector<MeshCell> mesh(const Scene&) const { return {}; }
@@ -150,12 +158,15 @@ std::unique_ptr<Machine> program_machine(const AssembledProgram& program, const 
 // call, and the checksum of the memory and the first `drum_words` drum words.
 class CycleClock {
  public:
+  // checksums false: no state checksum (0), for a caller that reads none.
+  explicit CycleClock(bool checksums = true) : checksums_(checksums) {}
   void close(const Machine& m, std::size_t drum_words, CycleComparison& c);
   void restart(const Machine& m) { clock_ = m.clock, orders_ = m.orders; }
 
  private:
   Nanoseconds clock_ = 0;
   std::uint64_t orders_ = 0;
+  bool checksums_;
 };
 
 // A block for the loader both neighbour programs read from their tapes: a

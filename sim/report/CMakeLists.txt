@@ -14,6 +14,8 @@ add_library(maniac_report STATIC
   sections_inference.cpp
   robustness.cpp
   own_scenes.cpp
+  necessary.cpp
+  pool.cpp
   report.cpp
 )
 target_include_directories(maniac_report PUBLIC ${PROJECT_SOURCE_DIR})
