@@ -127,6 +127,29 @@ std::uint64_t Machine::executed() const {
   return n;
 }
 
+// Out of line (noinline in machine.hpp): a store into a word that holds orders is rare, and the loop
+// stays small without it. Here, not in slot_decoding.hpp: only the loop calls it.
+bool Machine::stored_in_place(std::uint32_t x, Word w, const Cell* executing) {
+  constexpr std::uint64_t kOperations = (std::uint64_t{0xff} << (kOrderBits + kAddressBits)) | (std::uint64_t{0xff} << kAddressBits);
+  Cell* const left = &cells_[2 * std::size_t{x}];
+  Cell* const right = left + 1;
+  const std::uint64_t b = bits(w);
+  if (((bits(memory[x]) ^ b) & kOperations) != 0 || (left->executions | right->executions) == 0 ||
+      static_cast<std::size_t>(executing - left) < 2)
+    return false;
+  const auto left_address = static_cast<std::uint32_t>(b >> kOrderBits) & kAddressMask;
+  const auto right_address = static_cast<std::uint32_t>(b) & kAddressMask;
+  if (left_address < left->slot.readdress_below && right_address < right->slot.readdress_below) {  // the usual case
+    left->slot.address = static_cast<std::uint16_t>(left_address);
+    right->slot.address = static_cast<std::uint16_t>(right_address);
+    return true;
+  }
+  if (left->slot.op != kStale && !readdress(2 * x, left_address)) return false;
+  if (right->slot.op != kStale && !readdress(2 * x + 1, right_address)) return false;
+  decoded_[x] = left->slot.op != kStale || right->slot.op != kStale;
+  return true;
+}
+
 Stop Machine::run(const RunLimits& limits) {
   resume_past_breakpoint_ = true;
   resume_cell_ = &cells_[control];
