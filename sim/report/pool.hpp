@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <exception>
 #include <functional>
 #include <string>
 #include <vector>
@@ -36,6 +37,18 @@ double steady_seconds();
 // sets `cancel` (the jobs not started are skipped; running ones may look at
 // it) and the first exception is rethrown once every thread is done; one
 // thrown because of the cancel (`is_cancel` true for it) is not a failure.
+// Whether `e` holds an exception of type E (run_jobs's `is_cancel` for a cancel that throws E).
+template <class E>
+bool holds(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const E&) {
+    return true;
+  } catch (...) {
+    return false;
+  }
+}
+
 std::vector<JobTime> run_jobs(std::vector<Job> jobs, int threads, std::atomic<bool>& cancel, double origin,
                               const std::function<bool(const std::exception_ptr&)>& is_cancel);
 

@@ -160,15 +160,7 @@ ReportResult make_report(const ReportOptions& o) {
   for (std::size_t k = 0; k < study.readings(); ++k)
     jobs.push_back({fmt::format("robustness reading {}", k + 1), kDoubleCycleCost * study.cycles(k), [&study, k] { study.run(k); }});
   part("setting up the runs");
-  const std::vector<JobTime> ran = run_jobs(std::move(jobs), o.jobs, cancel, origin, [](const std::exception_ptr& e) {
-    try {
-      std::rethrow_exception(e);
-    } catch (const Cancelled&) {
-      return true;
-    } catch (...) {
-      return false;
-    }
-  });
+  const std::vector<JobTime> ran = run_jobs(std::move(jobs), o.jobs, cancel, origin, holds<Cancelled>);
   result.work.insert(result.work.end(), ran.begin(), ran.end());
   cpu = thread_cpu_seconds(), wall = steady_seconds() - origin;
   const Robustness robustness = study.finish();

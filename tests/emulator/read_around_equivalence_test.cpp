@@ -83,39 +83,38 @@ Trial random_trial(std::mt19937_64& g, bool strong = false) {
   return t;
 }
 
-TEST(ReadAroundEquivalence, RandomSequencesUnderEveryPolicyEqualTheReference) {
-  std::mt19937_64 g(19);
-  int with_failures = 0, with_errors = 0;
-  for (int trial = 0; trial < 400; ++trial) {
-    const Trial t = random_trial(g);
+// `count` trials from `seed`, each replayed through both models (a test failure
+// at the first difference); how many of them failed a spot and injected a bit error.
+struct Reached {
+  int failures = 0, errors = 0;
+};
+Reached replay_trials(std::uint64_t seed, int count, bool strong) {
+  std::mt19937_64 g(seed);
+  Reached reached;
+  for (int trial = 0; trial < count; ++trial) {
+    const Trial t = random_trial(g, strong);
     const std::string d = replay_both(t.accesses, t.profile, t.policy, t.rate, t.seed, 257);
-    ASSERT_EQ(d, "") << "trial " << trial << ", policy " << read_around_policy_name(t.policy) << ", period "
+    EXPECT_EQ(d, "") << "trial " << trial << ", policy " << read_around_policy_name(t.policy) << ", period "
                      << t.profile.regeneration_spot << ", limit " << t.profile.read_around_limit;
+    if (!d.empty()) break;
     ReferenceReadAround ref(t.profile, t.policy, t.rate, t.seed);
     std::vector<BitError> e;
     for (const Access& a : t.accesses) ref.access(a.address, a.clock, e);
-    with_failures += ref.failures() > 0;
-    with_errors += ref.injected() > 0;
+    reached.failures += ref.failures() > 0;
+    reached.errors += ref.injected() > 0;
   }
+  return reached;
+}
+
+TEST(ReadAroundEquivalence, RandomSequencesUnderEveryPolicyEqualTheReference) {
+  const Reached reached = replay_trials(19, 400, false);
   // The trials reach what they are meant to test: failures and bit errors, not only counts.
-  EXPECT_GT(with_failures, 100);
-  EXPECT_GT(with_errors, 20);
+  EXPECT_GT(reached.failures, 100);
+  EXPECT_GT(reached.errors, 20);
 }
 
 TEST(ReadAroundEquivalence, StrongSpotsUnderEveryPolicyEqualTheReference) {
-  std::mt19937_64 g(53);
-  int with_failures = 0;
-  for (int trial = 0; trial < 200; ++trial) {
-    const Trial t = random_trial(g, true);
-    const std::string d = replay_both(t.accesses, t.profile, t.policy, t.rate, t.seed, 257);
-    ASSERT_EQ(d, "") << "trial " << trial << ", policy " << read_around_policy_name(t.policy) << ", period "
-                     << t.profile.regeneration_spot << ", limit " << t.profile.read_around_limit;
-    ReferenceReadAround ref(t.profile, t.policy, t.rate, t.seed);
-    std::vector<BitError> e;
-    for (const Access& a : t.accesses) ref.access(a.address, a.clock, e);
-    with_failures += ref.failures() > 0;
-  }
-  EXPECT_GT(with_failures, 20);  // spots that fail, not only counts under their limits
+  EXPECT_GT(replay_trials(53, 200, true).failures, 20);  // spots that fail, not only counts under their limits
 }
 
 // The reference itself, against the counts worked out by hand: one address

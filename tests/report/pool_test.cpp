@@ -15,15 +15,7 @@ struct Cancelled : std::runtime_error {
   Cancelled() : std::runtime_error("cancelled") {}
 };
 
-bool is_cancel(const std::exception_ptr& e) {
-  try {
-    std::rethrow_exception(e);
-  } catch (const Cancelled&) {
-    return true;
-  } catch (...) {
-    return false;
-  }
-}
+const auto is_cancel = holds<Cancelled>;
 
 TEST(Pool, TheCostliestFirstEqualCostsInTheirOrder) {
   std::vector<std::string> ran;
