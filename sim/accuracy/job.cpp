@@ -21,17 +21,24 @@ const char* precision_name(sim::Precision p) {
   return "?";
 }
 
-std::vector<std::string> rule_overrides(const JobOptions& o, bool modern) {
+}  // namespace
+
+std::vector<std::string> reference_overrides(const JobOptions& o, bool modern) {
   std::vector<std::string> rule;
-  for (const auto& s : o.set)
-    if (s.rfind("time.", 0) != 0 && s.rfind("run.", 0) != 0 && s.rfind("diagnostics.", 0) != 0) rule.push_back(s);
+  for (const auto& s : o.set) {
+    if (s.rfind("time.", 0) == 0 || s.rfind("run.", 0) == 0 || s.rfind("diagnostics.", 0) == 0) continue;
+    // Modern mode chooses the exact eight every cycle from a cell list: it has
+    // no candidates and never refreshes them (sim/plan.cpp), so these keys do
+    // not change its run; kept, they would make one reference several (each
+    // computed and listed apart).
+    if (modern && (s.rfind("neighbours.refresh", 0) == 0 || s.rfind("neighbours.candidates", 0) == 0)) continue;
+    rule.push_back(s);
+  }
   // Modern mode has no candidates, so the scene's candidate-miss diagnostic
   // would be refused; the runner records the energy alone anyway.
   if (modern) rule.insert(rule.end(), {"run.precision=\"modern\"", "diagnostics.record=[\"energy\"]"});
   return rule;
 }
-
-}  // namespace
 
 Result run_accuracy_job(const JobOptions& o, const std::string& out) {
   const sim::Scene base = load_scene_with(o.scene, {});
@@ -67,7 +74,7 @@ Result run_accuracy_job(const JobOptions& o, const std::string& out) {
 
   if (o.reference != "none") {
     const bool modern = o.reference == "exact" || (scene.precision == sim::Precision::Modern && engine == Engine::Native);
-    const std::vector<std::string> rule = rule_overrides(o, modern);
+    const std::vector<std::string> rule = reference_overrides(o, modern);
     sim::Scene ref_scene = load_scene_with(o.scene, rule);
     std::string key = sim::resolve_scene_path(o.scene);
     for (const auto& s : rule) key += " " + s;

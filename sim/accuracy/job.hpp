@@ -28,6 +28,12 @@ struct JobOptions {
   int max_repeats = 5;       // ...but no more often than this; the smallest time counts
 };
 
+// The overrides of the job's reference run: the job's own outside [time],
+// [run] and [diagnostics]; `modern` (an exact reference, or a modern-mode
+// job's own), less those modern mode does not read, and modern mode itself.
+// Jobs with the same overrides share one reference (cached and listed once).
+std::vector<std::string> reference_overrides(const JobOptions& options, bool modern);
+
 // Throws InputError for a bad scene or override, std::runtime_error when the
 // reference cannot be computed.
 Result run_accuracy_job(const JobOptions& options, const std::string& out);

@@ -3,6 +3,7 @@
 add_library(maniac_programs STATIC
   comparison.cpp
   program.cpp
+  picture_frame.cpp
   registry.cpp
 )
 target_include_directories(maniac_programs PUBLIC ${PROJECT_SOURCE_DIR})

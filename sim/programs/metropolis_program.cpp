@@ -51,8 +51,22 @@ class MetropolisProgram final : public HistoricalProgram {
                                "Metropolis, Rosenbluth, Rosenbluth, Teller and Teller, J. Chem. Phys. 21, 1087 (1953)",
                                {"metropolis"},
                                0.18, "",  // about 0.42 million orders a cycle against 2.4
-                               {"the Metropolis program's disks on the emulated machine", "points coloured by speed", ""}};
+                               {"the Metropolis program's disks on the emulated machine", "the disks", ""}};
     return i;
+  }
+  // The periodic unit box, the disks to scale; one colour, as the disks carry no velocity (a trial move is a jump).
+  PictureFrame frame(const Scene& scene) const override {
+    PictureFrame f;
+    f.left = 0, f.right = 1, f.bottom = 0, f.top = 1;
+    f.units = "box lengths";
+    f.spacing = scene.metropolis.spacing();
+    f.sides = {WallModel::Periodic, WallModel::Periodic, WallModel::Periodic, WallModel::Periodic};
+    f.radius = 0.5 * scene.metropolis.d0();
+    f.by_speed = false;
+    f.point_is = fmt::format("disk drawn to its diameter d0 = {:.4g}", scene.metropolis.d0());
+    f.colour_is = "one colour: the method moves a disk by trial jumps and gives it no velocity";
+    f.x_ticks = f.y_ticks = {0, 0.5, 1};
+    return f;
   }
   void check(const Scene& scene) const override { (void)met40::layout(scene, scene.cycles); }
   Tape tape(const Scene& scene, int cycles, int) const override { return met40::tape(met40::layout(scene, cycles < 0 ? scene.cycles : cycles)); }

@@ -381,7 +381,7 @@ class NeighbourProgram final : public HistoricalProgram {
   const ProgramInfo& info() const override {
     static const ProgramInfo i{"neighbour", "neighbour method, straightforward", "neighbour.mas", Method::Neighbour, 3.0,
                                "LA-1557 (Ulam and Pasta 1953)", {"problem1", "problem2"}, 1.0, "",
-                               {"the neighbour program's points on the emulated machine", "points coloured by speed", ""}};
+                               {"the neighbour program's points on the emulated machine", "the points", ""}};
     return i;
   }
   void check(const Scene& scene) const override {

@@ -212,7 +212,7 @@ class NeighbourTightProgram final : public HistoricalProgram {
                                "ties between equal |dx| + |dy| (rounded to 2^-24 spacings) go to the earlier candidate of the "
                                "point's cycle-0 list, where the double reference breaks them by the present geometry; points "
                                "closer than a/64 feel the force at a/64 (docs/programs.md)",
-                               {"the tight neighbour program's points on the emulated machine", "points coloured by speed", ""}};
+                               {"the tight neighbour program's points on the emulated machine", "the points", ""}};
     return i;
   }
   void check(const Scene& scene) const override { tight_layout(scene, assemble_tight()); }

@@ -18,6 +18,7 @@
 #include "emulator/profile.hpp"
 #include "emulator/run_report.hpp"
 #include "sim/programs/comparison.hpp"
+#include "sim/programs/picture_frame.hpp"
 #include "sim/scene.hpp"
 #include "sim/state.hpp"
 
@@ -129,6 +130,8 @@ class HistoricalProgram {
   // The cells joining the points, for a program whose points are a mesh's
   // corners (the pictures draw them and count the tangled ones); else none.
   virtual std::vector<MeshCell> mesh(const Scene&) const { return {}; }
+  // What the report's picture draws around the points (the vessel of the scene by default).
+  virtual PictureFrame frame(const Scene& scene) const { return vessel_frame(scene); }
 };
 
 // The registry, in the report's order.

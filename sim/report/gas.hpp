@@ -1,14 +1,16 @@
-// Pictures of the gas: a row of panels, one per chosen cycle, each with the
-// vessel's walls, the outline of the gas at the start (the surface with its
-// triangular prominence), the points coloured by speed on one scale for the
-// whole row, and for a program whose points are a mesh's corners (the
-// Jacobian program) the mesh with the tangled cells (J <= 0) filled. Drawn
-// with cairo.
+// Pictures of the gas: a row of panels, one per chosen cycle, each with what
+// the program's picture frame (sim/programs/picture_frame.hpp) gives: the
+// region's sides as they behave (a wall solid, an open side dashed, a
+// periodic side dotted), the outline of the gas at the start, the points
+// coloured by speed on one scale for the whole row or in one colour; and for
+// a program whose points are a mesh's corners (the Jacobian program) the
+// mesh with the tangled cells (J <= 0) filled. Drawn with cairo.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "sim/programs/picture_frame.hpp"
 #include "sim/report/runs.hpp"
 
 namespace maniac::report {
@@ -20,9 +22,13 @@ struct GasPicture {
   std::string png;
 };
 
-// Panels of `snapshots`.
+// Panels of `snapshots` of a run of `scene`, in `frame` (HistoricalProgram::frame).
 // `mesh`: the cells joining the points (HistoricalProgram::mesh), drawn under them; may be empty.
-GasPicture render_gas(const sim::Scene& scene, const std::vector<sim::MeshCell>& mesh, const std::vector<Snapshot>& snapshots,
-                      const std::string& title);
+GasPicture render_gas(const sim::Scene& scene, const sim::PictureFrame& frame, const std::vector<sim::MeshCell>& mesh,
+                      const std::vector<Snapshot>& snapshots, const std::string& title);
+
+// What the picture of `frame` shows, for its caption: the frame's key, and
+// how the points are drawn when they are finer than a pixel.
+std::string gas_key(const sim::PictureFrame& frame);
 
 }  // namespace maniac::report

@@ -166,14 +166,17 @@ ReportResult make_report(const ReportOptions& o) {
   const Robustness robustness = study.finish();
   // A scene no program runs: its picture from the native reference.
   std::vector<Picture> native;
+  std::vector<std::string> native_keys;  // what each native picture's sides, lines and colours mean
   std::size_t next_series = first_native;
   for (OwnScene& s : own) {
     if (!s.native) continue;
     SnapshotSeries* ss = o.snapshots.empty() ? nullptr : &series[next_series++];
     const std::vector<Snapshot> snaps = native_snapshots(s, o.cycles, in.snapshot_cycles, ss);
     if (snaps.empty()) continue;
-    const GasPicture g = render_gas(s.scene, {}, snaps, fmt::format("{}: the native reference's points (no historical program runs it)", s.scene.name));
+    const PictureFrame frame = program_for(s.scene).frame(s.scene);
+    const GasPicture g = render_gas(s.scene, frame, {}, snaps, fmt::format("{}: the native reference's points (no historical program runs it)", s.scene.name));
     native.push_back({fmt::format("gas-{}.png", s.scene.name), g.png, g.width, g.height, figure_csv(snaps)});
+    native_keys.push_back(gas_key(frame));
   }
   for (SnapshotSeries& s : series) s.finish();
   part("the robustness study's summary, the native pictures and the snapshots");
@@ -217,7 +220,9 @@ ReportResult make_report(const ReportOptions& o) {
     std::vector<std::string> notes;
     for (const OwnScene& s : own) notes.push_back(s.note);
     body.list(notes);
-    for (const Picture& p : native) body.figure(fmt::format("{}: the native reference's points at cycles {}", p.name, fmt::join(in.snapshot_cycles, ", ")), p.name);
+    for (std::size_t k = 0; k < native.size(); ++k)
+      body.figure(fmt::format("{}: the native reference's points at cycles {}; {}", native[k].name, fmt::join(in.snapshot_cycles, ", "), native_keys[k]),
+                  native[k].name);
   }
   machine_time_section(in, body, result);
   inference_section(in, body, result);

@@ -205,7 +205,7 @@ std::vector<const Run*> gas_scenes(const ReportInput& in) { return scenes_shown(
 
 Picture gas_picture(const Run& r, int& tangled_cells) {
   const std::vector<MeshCell> mesh = r.program->mesh(r.scene);
-  GasPicture g = render_gas(r.scene, mesh, r.snapshots, fmt::format("{}: {}", r.scene_name, r.program->info().picture.title));
+  GasPicture g = render_gas(r.scene, r.program->frame(r.scene), mesh, r.snapshots, fmt::format("{}: {}", r.scene_name, r.program->info().picture.title));
   tangled_cells = mesh.empty() ? -1 : g.tangled_cells;
   return {fmt::format("gas-{}.png", r.scene_name), g.png, g.width, g.height, figure_csv(r.snapshots)};
 }
@@ -260,22 +260,16 @@ std::vector<Picture> gas_plots(const ReportInput& in) {
 void gas_section(const ReportInput& in, Document& doc, const std::map<std::string, int>& tangled_cells) {
   const std::vector<const Run*> shown = scenes_shown(in);
   doc.heading(2, "The gas");
-  bool all_mirror = true;
-  for (const Run* r : shown)
-    for (WallModel w : {r->scene.walls.left, r->scene.walls.right, r->scene.walls.bottom, r->scene.walls.top})
-      all_mirror = all_mirror && w == WallModel::Mirror;
-  doc.paragraph(fmt::format("Points at cycles {} of each run (profile {}; the positions are the same under every profile, word for word). The "
-                            "walls are the vessel's ({}); the dashed line is the gas at cycle 0, "
-                            "its flat surface with the triangular prominence below it; each point is coloured by its speed, on one scale for the "
-                            "row. The double reference lies within the largest position gap of the table below of every point, far too close to "
-                            "draw apart.",
-                            fmt::join(in.snapshot_cycles, ", "), in.profiles.front(),
-                            all_mirror ? "all four are mirror walls with a reflecting backstop" : "as each scene file gives them"));
+  doc.paragraph(fmt::format("Points at cycles {} of each run (profile {}; the positions are the same under every profile, word for word); "
+                            "each caption says what the sides, lines and colours of its picture mean. The double reference lies within the "
+                            "largest position gap of the table below of every point, far too close to draw apart.",
+                            fmt::join(in.snapshot_cycles, ", "), in.profiles.front()));
   std::vector<const HistoricalProgram*> noted;  // each program's note once, in the pictures' order
   for (const Run* r : shown) {
     std::vector<int> cycles;  // the panels drawn: fewer than asked when the program ended early
     for (const Snapshot& s : r->snapshots) cycles.push_back(s.cycle);
-    std::string caption = fmt::format("{}: {} at cycles {}", r->scene_name, r->program->info().picture.shows, fmt::join(cycles, ", "));
+    std::string caption = fmt::format("{}: {} at cycles {}; {}", r->scene_name, r->program->info().picture.shows, fmt::join(cycles, ", "),
+                                      gas_key(r->program->frame(r->scene)));
     if (const auto t = tangled_cells.find(r->scene_name); t != tangled_cells.end())
       caption += fmt::format("; {} cell{} drawn tangled (2J <= 0, filled red) in these panels", t->second, t->second == 1 ? "" : "s");
     for (const Snapshot& s : r->snapshots)

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <unistd.h>
@@ -24,6 +25,7 @@
 #include "sim/report/document.hpp"
 #include "sim/simulation.hpp"
 #include "sim/report/figure_data.hpp"
+#include "sim/report/canvas.hpp"
 #include "sim/report/plot.hpp"
 #include "sim/report/sections.hpp"
 #include "sim/report/statements.hpp"
@@ -73,6 +75,33 @@ std::pair<int, int> png_size(const std::string& bytes) {
   if (cairo_surface_status(s) == CAIRO_STATUS_SUCCESS) out = {cairo_image_surface_get_width(s), cairo_image_surface_get_height(s)};
   cairo_surface_destroy(s);
   return out;
+}
+
+// How many of the PNG's pixels `is` takes (channels 0-1); -1 when it does not decode.
+int pixels_that(const std::string& bytes, const std::function<bool(Colour)>& is) {
+  struct Reader {
+    const std::string* s;
+    std::size_t at = 0;
+  } reader{&bytes};
+  const auto read = [](void* closure, unsigned char* data, unsigned int length) -> cairo_status_t {
+    auto* r = static_cast<Reader*>(closure);
+    if (r->at + length > r->s->size()) return CAIRO_STATUS_READ_ERROR;
+    std::copy_n(r->s->data() + r->at, length, data);
+    r->at += length;
+    return CAIRO_STATUS_SUCCESS;
+  };
+  cairo_surface_t* s = cairo_image_surface_create_from_png_stream(read, &reader);
+  int n = -1;
+  if (cairo_surface_status(s) == CAIRO_STATUS_SUCCESS) {
+    n = 0;
+    for (int y = 0; y < cairo_image_surface_get_height(s); ++y) {
+      const auto* row = reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(s) + static_cast<std::ptrdiff_t>(y) * cairo_image_surface_get_stride(s));
+      for (int x = 0; x < cairo_image_surface_get_width(s); ++x)
+        n += is({((row[x] >> 16) & 255) / 255.0, ((row[x] >> 8) & 255) / 255.0, (row[x] & 255) / 255.0});
+    }
+  }
+  cairo_surface_destroy(s);
+  return n;
 }
 
 class ThreeCycles : public ::testing::Test {
@@ -366,6 +395,28 @@ TEST_F(ThreeCycles, EveryPictureHasItsNumbersBesideIt) {
   const std::string gas = read_file((*dir_ / "gas-problem1.csv").string());
   EXPECT_EQ(gas.rfind("cycle,point,x,y,vx,vy\n", 0), 0u);
   EXPECT_EQ(std::count(gas.begin(), gas.end(), '\n'), 1 + 2 * 256);
+}
+
+// Each gas picture's caption says what its sides and colours mean, from its
+// program's frame: the Metropolis disks in their periodic box, in one colour
+// (they carry no velocity: no speed scale in the picture), the neighbour
+// scenes' vessel with its four mirror walls and the speed colours.
+TEST_F(ThreeCycles, EachGasCaptionSaysWhatItsPictureShows) {
+  const std::string& md = result_->markdown;
+  const auto caption = [&](const std::string& png) {
+    const std::size_t end = md.find("](" + png + ")");
+    const std::size_t start = md.rfind("![", end);
+    return end == std::string::npos || start == std::string::npos ? std::string() : md.substr(start, end - start);
+  };
+  const std::string metropolis = caption("gas-metropolis.png"), problem1 = caption("gas-problem1.png");
+  EXPECT_NE(metropolis.find("all four periodic"), std::string::npos) << metropolis;
+  EXPECT_NE(metropolis.find("no velocity"), std::string::npos) << metropolis;
+  EXPECT_EQ(metropolis.find("speed"), std::string::npos) << metropolis;
+  EXPECT_NE(problem1.find("all four mirror"), std::string::npos) << problem1;
+  EXPECT_NE(problem1.find("coloured by its speed"), std::string::npos) << problem1;
+  const auto yellow = [](Colour c) { return std::fabs(c.r - 0.993) < 0.04 && std::fabs(c.g - 0.906) < 0.04 && std::fabs(c.b - 0.144) < 0.04; };
+  EXPECT_EQ(pixels_that(read_file((*dir_ / "gas-metropolis.png").string()), yellow), 0);  // no speed scale's top
+  EXPECT_GT(pixels_that(read_file((*dir_ / "gas-problem1.png").string()), yellow), 0);
 }
 
 // A scene of one's own: run by the programs that take it, with its picture
