@@ -44,7 +44,7 @@ void outline(cairo_t* cr, const Panel& p, const PictureFrame& f) {
 
 // A side's line: a wall solid, an open side dashed, a periodic side dotted.
 void side_style(cairo_t* cr, WallModel w) {
-  static const double dashed[] = {6, 5}, dotted[] = {1.5, 4};
+  static const double dashed[] = {6, 5}, dotted[] = {0, 4.5};  // dotted: zero-length dashes, each a round cap
   cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
   cairo_set_line_width(cr, 2);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
@@ -56,6 +56,7 @@ void side_style(cairo_t* cr, WallModel w) {
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     cairo_set_dash(cr, dotted, 2, 0);
   } else {
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_SQUARE);  // the corners closed, as a rectangle's
     cairo_set_dash(cr, dashed, 0, 0);
   }
 }
