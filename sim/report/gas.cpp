@@ -19,6 +19,9 @@ constexpr double kScale = 11;  // pixels a lattice spacing
 // A panel's longer side at most, so that a large vessel (the million-point
 // scene) still makes a picture a browser shows: its spacing drawn smaller.
 constexpr double kLargestPanel = 720;
+// And at least this, so that a region of few spacings (the Metropolis box,
+// 14 disks across) is not drawn as a thumbnail.
+constexpr double kSmallestPanel = 220;
 constexpr double kGap = 16, kMargin = 46, kTop = 62, kBarWidth = 110, kLegend = 44;
 
 struct Panel {
@@ -239,7 +242,8 @@ std::vector<std::vector<std::pair<double, const LegendEntry*>>> legend_rows(cair
 }  // namespace
 
 double panel_scale(const PictureFrame& f) {
-  return std::min(kScale / f.spacing, kLargestPanel / std::max(f.right - f.left, f.top - f.bottom));
+  const double longer = std::max(f.right - f.left, f.top - f.bottom);
+  return std::clamp(kScale / f.spacing, kSmallestPanel / longer, kLargestPanel / longer);
 }
 
 std::string gas_key(const PictureFrame& f) {
@@ -259,7 +263,7 @@ GasPicture render_gas(const Scene& scene, const PictureFrame& f, const std::vect
   const double scale = panel_scale(f);
   const double vw = (f.right - f.left) * scale, vh = (f.top - f.bottom) * scale;
   const int n = std::max<int>(1, static_cast<int>(snaps.size()));
-  const double bar = f.by_speed ? kBarWidth : 0;
+  const double bar = f.by_speed ? kBarWidth : 20;  // the speed scale, or a right margin
   // At least wide enough for the title and the legend; the panels are centred.
   const double panels = n * vw + (n - 1) * kGap;
   out.width = static_cast<int>(std::ceil(std::max(kMargin + panels + bar, 900.0)));

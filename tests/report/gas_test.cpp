@@ -84,7 +84,7 @@ TEST(GasPicture, TheMetropolisDisksInTheirOwnBoxToScale) {
   for (std::size_t i = 0; i < s.state.size(); ++i) s.state.x[i] = sim::met40::box(lay.x[i]), s.state.y[i] = sim::met40::box(lay.y[i]);
   const GasPicture g = render_gas(scene, f, {}, {s}, "t");
   const Pixels px(g.png);
-  const double box_pixels = std::pow(11.0 * scene.metropolis.per_row, 2);  // 11 px a lattice spacing
+  const double box_pixels = std::pow(220.0, 2);  // the smallest panel gas.cpp draws (11 px a spacing would be 154)
   // The disks' colour, their outlines and anti-aliased edges included (blue over red; the text and the sides are grey).
   const double covered = px.count([](Colour c) { return c.b > c.r + 0.15; }) / box_pixels;
   const double d0 = scene.metropolis.d0();
