@@ -43,10 +43,16 @@ PictureFrame vessel_frame(const Scene& s) {
   PictureFrame f;
   f.left = s.left, f.right = s.right, f.bottom = s.bottom, f.top = s.top;
   f.sides = s.walls;
-  const double half = 0.5 * s.prominence_base, c = s.prominence_centre;
-  f.outline = {{s.left, s.gas_top},       {s.left, s.surface},  {c - half, s.surface},       {c, s.surface - s.prominence_height},
-               {c + half, s.surface},     {s.right, s.surface}, {s.right, s.gas_top}};
-  f.outline_is = "gas at cycle 0 (its flat surface and the triangular prominence below it)";
+  // The outline of the gas at the start, where it has one: none when the
+  // lattice fills the vessel (a periodic block), the triangle only when there is one.
+  const bool prominence = s.prominence_base > 0 && s.prominence_height > 0;
+  if (prominence || s.surface > s.bottom || s.gas_top < s.top) {
+    const double half = 0.5 * s.prominence_base, c = s.prominence_centre;
+    f.outline = {{s.left, s.gas_top}, {s.left, s.surface}};
+    if (prominence) f.outline.insert(f.outline.end(), {{c - half, s.surface}, {c, s.surface - s.prominence_height}, {c + half, s.surface}});
+    f.outline.insert(f.outline.end(), {{s.right, s.surface}, {s.right, s.gas_top}});
+    f.outline_is = prominence ? "gas at cycle 0 (its flat surface and the triangular prominence below it)" : "gas at cycle 0 (its flat surface)";
+  }
   f.x_ticks = {s.left, s.axis(), s.right};
   f.y_ticks = {s.bottom, s.surface, s.top};
   return f;

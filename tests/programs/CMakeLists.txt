@@ -29,3 +29,7 @@ target_link_libraries(printout_program_tests PRIVATE maniac_programs)
 # `maniac printout` refuses a Jacobian printout without --points (its dump is unmarked) and reads it with them.
 add_test(NAME programs.printout_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/printout_cli_test.sh $<TARGET_FILE:maniac>)
 set_tests_properties(programs.printout_cli PROPERTIES ENVIRONMENT "MANIAC_HOME=${PROJECT_SOURCE_DIR}")
+
+# Each program's picture frame from its scene.
+maniac_test(picture_frame_tests picture_frame_test.cpp)
+target_link_libraries(picture_frame_tests PRIVATE maniac_programs)
