@@ -8,6 +8,7 @@
 #include <ctime>
 #include <filesystem>
 #include <iterator>
+#include <map>
 #include <numeric>
 
 #include "emulator/files/atomic_file.hpp"
@@ -161,12 +162,36 @@ void write_report(const std::string& merged, const std::string& merged_name, con
     md += " own divergence time (dt/64 against dt/128) |\n|---|";
     for (std::size_t k = 0; k < std::size(kMeasures); ++k) md += "---|";
     md += "---|\n";
+    // One row a reference: rules whose numbers are all the same, in full
+    // precision, are one reference run under several names (results written
+    // before job.cpp dropped the refresh keys modern mode ignores), merged
+    // with their count rather than listed (and drawn) once each.
+    struct Reference {
+      std::vector<std::string> rules;
+      const Result* r;
+      std::string cells;
+    };
+    std::vector<Reference> distinct;
+    std::map<std::string, std::size_t> row_of;
     for (const auto& [rule, r] : refs) {
-      md += fmt::format("| `{}` |", rule);
+      std::string cells;
       for (const Measure& m : kMeasures)
-        md += fmt::format(" {}, {}{} |", num(r->num(std::string("r_") + m.key)), num(r->num(std::string("p_") + m.key), "{:.2f}"),
-                          converged(*r, m.key) ? "" : " (n)");
-      md += fmt::format(" {} |\n", num(r->num("ref_divergence"), "{:.3f}"));
+        cells += fmt::format(" {}, {}{} |", num(r->num(std::string("r_") + m.key)), num(r->num(std::string("p_") + m.key), "{:.2f}"),
+                             converged(*r, m.key) ? "" : " (n)");
+      cells += fmt::format(" {} |\n", num(r->num("ref_divergence"), "{:.3f}"));
+      std::string exact;  // every number of the row in full: equal only for the same reference
+      for (const Measure& m : kMeasures)
+        exact += fmt::format("{:.17g} {:.17g} ", r->num(std::string("r_") + m.key), r->num(std::string("p_") + m.key));
+      exact += fmt::format("{:.17g}", r->num("ref_divergence"));
+      const auto [at, fresh] = row_of.emplace(exact, distinct.size());
+      if (fresh) distinct.push_back({{}, r, cells});
+      distinct[at->second].rules.push_back(rule);
+    }
+    for (const Reference& d : distinct) {
+      std::string names;
+      for (const std::string& rule : d.rules) names += (names.empty() ? "" : ", ") + fmt::format("`{}`", rule);
+      if (d.rules.size() > 1) names += fmt::format(" ({} rules, one reference: the same numbers)", d.rules.size());
+      md += fmt::format("| {} |", names) + d.cells;
     }
     md += "\n";
 
@@ -207,8 +232,8 @@ void write_report(const std::string& merged, const std::string& merged_name, con
         plot.front_x.push_back(secs[i]);
         plot.front_y.push_back(errs[i]);
       }
-      for (const auto& [rule, r] : refs)
-        if (converged(*r, m.key)) plot.floor_y.push_back(own_error(*r, m.key));
+      for (const Reference& d : distinct)
+        if (converged(*d.r, m.key)) plot.floor_y.push_back(own_error(*d.r, m.key));
       plot.floor_label = "reference's own error (Richardson bound)";
       outputs.put(dir + "/" + png, render_scatter_png(plot));
       md += fmt::format("**{}** (`{}`). Pareto front, from the fastest: ", m.title, png);
@@ -237,7 +262,7 @@ void write_report(const std::string& merged, const std::string& merged_name, con
         }
       if (!s.x.empty()) div.series.push_back(std::move(s));
     }
-    for (const auto& [rule, r] : refs) div.floor_y.push_back(r->num("ref_divergence"));
+    for (const Reference& d : distinct) div.floor_y.push_back(d.r->num("ref_divergence"));
     div.floor_label = "the reference's own (dt/64 vs dt/128)";
     outputs.put(dir + fmt::format("/wp-{}-divergence.png", panel), render_scatter_png(div));
     md += fmt::format("Divergence times: `wp-{}-divergence.png`.\n\n", panel);

@@ -113,6 +113,41 @@ TEST(Report, DrawsOnlyWhatAConvergedReferenceMeasures) {
   std::filesystem::remove_all(dir);
 }
 
+// The selection panel's references: results written with one reference
+// under several rules (before job.cpp dropped the refresh keys modern mode
+// ignores) are one row with its count; a reference with other numbers stays a
+// row of its own.
+TEST(Report, OneReferenceUnderSeveralRulesIsOneRow) {
+  const auto point = [](const std::string& label, const std::string& rule, double d) {
+    Result r;
+    r.text = {{"family", "50 candidates, every 10 cycles"}, {"label", label}, {"engine", "native"}, {"precision", "double"},
+              {"reference", "exact"}, {"reference_rule", rule}, {"stopped", ""}};
+    r.number = {{"points", 256}, {"dt", 1.0 / 16}, {"steps", 100}, {"seconds", 0.1}, {"e_positions_12", 0.01},
+                {"r_positions_12", d}, {"p_positions_12", 2.0}, {"ref_divergence", 2.875}, {"e_divergence", 1.0}};
+    return r;
+  };
+  const std::string dir = ::testing::TempDir() + "/maniac-wp-refs";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string merged = dir + "/merged.jsonl";
+  write_file_atomically(merged, json_line(point("every 10", "p.toml refresh=every 10 modern", 0.00689)) +
+                                    json_line(point("moved", "p.toml refresh=moved modern", 0.00689)) +
+                                    json_line(point("never", "p.toml modern", 0.00689)) +
+                                    json_line(point("other", "p.toml metric=euclidean modern", 0.005)));
+  Outputs outputs({merged});
+  check_report_outputs(dir + "/out", outputs);
+  write_report(read_file(merged), merged, dir + "/out", "test", outputs);
+  outputs.commit();
+  const std::string md = read_file(dir + "/out/report.md");
+  EXPECT_NE(md.find("| `p.toml metric=euclidean modern` |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `p.toml modern`, `p.toml refresh=every 10 modern`, `p.toml refresh=moved modern` (3 rules, one reference: the same "
+                    "numbers) |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("| `p.toml refresh=moved modern` |"), std::string::npos) << md;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Pareto, KeepsPointsNoOtherBeatsInBothTimeAndError) {
   const std::vector<double> t = {1, 2, 3, 4, 0.5, NAN};
   const std::vector<double> e = {1e-2, 1e-3, 5e-3, 1e-5, 1e-1, 1e-9};
