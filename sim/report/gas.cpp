@@ -47,13 +47,13 @@ void outline(cairo_t* cr, const Panel& p, const PictureFrame& f) {
 
 // A side's line: a wall solid, an open side dashed, a periodic side dotted.
 void side_style(cairo_t* cr, WallModel w) {
-  static const double dashed[] = {6, 5}, dotted[] = {0, 4.5};  // dotted: zero-length dashes, each a round cap
+  // Open: long grey dashes, apart from the outline's short ones; dotted: zero-length dashes, each a round cap.
+  static const double dashed[] = {12, 6}, dotted[] = {0, 4.5};
   cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
   cairo_set_line_width(cr, 2);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
   if (w == WallModel::Open) {
-    cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
-    cairo_set_line_width(cr, 1.2);
+    cairo_set_source_rgb(cr, 0.40, 0.40, 0.40);
     cairo_set_dash(cr, dashed, 2, 0);
   } else if (w == WallModel::Periodic) {
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
