@@ -205,6 +205,7 @@ class Machine {
   // trace or the history shows, so it shows what runs.
   Order order_to_run(std::uint32_t slot) const;
   Word word_to_run(std::uint32_t slot) const;  // slot's word with that order in its half (past memory: 0)
+  Order order_run(std::uint32_t slot) const;   // the order that ran at slot (a buffered right order as it was fetched)
 
   bool operator==(const Machine& other) const;  // architectural state, clock and ledger
 

@@ -949,6 +949,9 @@ stopped:
 unsigned Machine::code_run(std::uint32_t slot) const {
   return cells_[slot].slot.op == kStale ? buffered_code_[slot] : order_at(memory[slot / 2], slot % 2 == 1).code;
 }
+Order Machine::order_run(std::uint32_t slot) const {
+  return {static_cast<std::uint8_t>(code_run(slot)), cells_[slot].slot.address};
+}
 
 // Why the loop stopped, in words, from the machine as the stop left it.
 Stop Machine::stop_detail(StopReason reason, std::uint32_t slot, bool drum_transfer) const {

@@ -10,9 +10,14 @@ namespace maniac {
 
 std::string describe_stop(const Machine& m, const Stop& stop) {
   std::string where;
-  // The order that runs there: a right order its left order has just
-  // rewritten is the buffered old one, not what the word now holds.
-  if (stop.slot < kSlots) where = fmt::format(" at {} ({})", format_slot(stop.slot), disassemble_order(m.order_to_run(stop.slot)));
+  // The order that ran there (a fault, a halt, a stop once the order was
+  // done) or runs there next (a breakpoint, a limit, the tape's end): a right
+  // order its left order has just rewritten is the buffered old one either
+  // way, not what the word now holds.
+  const bool ran = stop.reason != StopReason::TapeEnd && stop.reason != StopReason::OrderLimit && stop.reason != StopReason::TimeLimit &&
+                   stop.reason != StopReason::Breakpoint && stop.reason != StopReason::Interrupted && stop.reason != StopReason::None;
+  if (stop.slot < kSlots)
+    where = fmt::format(" at {} ({})", format_slot(stop.slot), disassemble_order(ran ? m.order_run(stop.slot) : m.order_to_run(stop.slot)));
   return fmt::format("stopped: {}{}{}\n", stop_name(stop.reason), where, stop.detail.empty() ? "" : ": " + stop.detail);
 }
 

@@ -430,6 +430,8 @@ TEST(SelfRewrite, StopAtTheOldRightOrderNamesIt) {
     EXPECT_EQ(s.slot, Rt(0));
     EXPECT_EQ(m->memory[0], unknown);
     EXPECT_NE(s.detail.find("STAR 2000"), std::string::npos) << s.detail;
+    // And the stop once it ran names the order that ran, not the word's new right half.
+    EXPECT_NE(describe_stop(*m, s).find("at 0000 R (STAR   2000)"), std::string::npos) << describe_stop(*m, s);
   }
   // An illegal right order buffered the same way names its own code.
   auto m = load({{0, W(O(Op::Store, 0), raw(0177, 5))}});
