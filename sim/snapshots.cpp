@@ -23,9 +23,7 @@ SnapshotSeries::SnapshotSeries(Outputs& outputs, const std::string& dir, int eve
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(dir_, ec)) {
-    check_writable(dir_);  // its parent takes a new folder
-    if (!fs::create_directory(dir_, ec) && !fs::is_directory(dir_))
-      throw std::runtime_error("cannot write " + dir_ + ": cannot make the folder: " + ec.message());
+    make_output_folder(dir_);  // in an existing folder, as every command's output folder
   } else if (!fs::is_directory(dir_, ec)) {
     throw std::runtime_error("cannot write " + dir_ + ": it is a file (expected a folder for the snapshots)");
   }

@@ -71,17 +71,24 @@ void Outputs::commit() {
   streams_.clear();
 }
 
-void make_output_folder(const std::string& dir) {
+void make_output_folder(const std::string& dir, bool with_parents) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(dir, ec)) return;
+  fs::path target = fs::path(dir).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();  // "snap/"
   // The first part of the path that is not a folder names the reason.
-  for (fs::path p = fs::path(dir).lexically_normal(); !p.empty(); p = p.parent_path()) {
+  for (fs::path p = target; !p.empty(); p = p.parent_path()) {
     if (fs::exists(fs::symlink_status(p, ec)) && !fs::is_directory(p, ec))
-      throw std::runtime_error("cannot make the folder " + dir + ": " + p.string() + " is not a folder");
+      throw std::runtime_error("cannot make the folder " + dir + ": " + p.string() + " is not a folder (expected a folder or nothing there)");
     if (!p.has_parent_path() || p.parent_path() == p) break;
   }
-  if (!fs::create_directories(dir, ec) && ec) throw std::runtime_error("cannot make the folder " + dir + ": " + ec.message());
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (!with_parents && !fs::is_directory(parent, ec))
+    throw std::runtime_error("cannot make the folder " + dir + ": the folder " + parent.string() +
+                             " does not exist (expected a new folder inside an existing one: make " + parent.string() + " first)");
+  if (!(with_parents ? fs::create_directories(target, ec) : fs::create_directory(target, ec)) && ec)
+    throw std::runtime_error("cannot make the folder " + dir + ": " + ec.message());
 }
 
 namespace {
@@ -122,7 +129,8 @@ void check_replaceable_folder(const std::string& dir, const std::function<bool(c
   std::error_code ec;
   const std::string parent = f.parent.string();
   if (!std::filesystem::exists(f.parent, ec))
-    throw std::runtime_error("cannot write the folder " + dir + ": the folder " + parent + " does not exist");
+    throw std::runtime_error("cannot write the folder " + dir + ": the folder " + parent +
+                             " does not exist (expected a new folder inside an existing one: make " + parent + " first)");
   if (!std::filesystem::is_directory(f.parent, ec))
     throw std::runtime_error("cannot write the folder " + dir + ": " + parent + " is not a folder");
   if (::access(f.parent.c_str(), W_OK | X_OK) != 0)

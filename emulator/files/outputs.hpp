@@ -42,11 +42,13 @@ class Outputs {
   std::deque<AtomicStream> streams_;  // a deque: a stream() reference stays valid
 };
 
-// A command's output folder (`--out DIR`), made now if it is missing (with
-// its parents: an empty folder loses nothing), so that the files in it can
-// be checked before any work. Throws std::runtime_error: "cannot make the
-// folder DIR: why".
-void make_output_folder(const std::string& dir);
+// A command's output folder (`--out DIR`), made now if it is missing, so
+// that the files in it can be checked before any work. Only DIR itself is
+// made: a missing parent is an error, as it is for an output file, so that a
+// mistyped path makes no tree of folders. `with_parents`: a command's own
+// default (out/stability, when no --out is given), made with its parents.
+// Throws std::runtime_error: "cannot make the folder DIR: why (expected ...)".
+void make_output_folder(const std::string& dir, bool with_parents = false);
 
 // A folder of outputs made as a whole (the report): the files are written
 // into a new folder beside `dir`, flushed, and that folder then takes the

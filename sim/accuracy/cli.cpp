@@ -90,6 +90,7 @@ void register_accuracy(CLI::App& bench) {
       // written together after it; the job list, results and references are
       // the sweep's own working files (each written whole, kept to resume).
       Outputs outputs;
+      make_output_folder(all->dir, acc->count("--dir") == 0);  // the default, out/accuracy, with its parent
       accuracy::check_report_outputs(all->dir, outputs);
       outputs.check(merged);
       jobs::write_job_list(list, accuracy::sweep_jobs(all->sweep == "ci" ? accuracy::Sweep::Ci : accuracy::Sweep::Full, all->dir,
@@ -140,7 +141,7 @@ void register_accuracy(CLI::App& bench) {
     guarded("bench accuracy run", [&] {
       jo->positions = !*no_positions;
       // The result's folder made (a job list names a results/ folder of its
-      // own) and the result checked before the run.
+      // own, inside its --dir) and the result checked before the run.
       const auto parent = std::filesystem::path(*out).parent_path();
       if (!parent.empty()) make_output_folder(parent.string());
       Outputs outputs({sim::resolve_scene_path(jo->scene)});

@@ -63,17 +63,33 @@ struct Figure1Row {       // E1/E2 and the cycle's machine time, problems 1 and 
   double ratio_emulated[2], ratio_double[2], seconds[2];  // NaN where there is none
 };
 
+// One description of the reported minutes over the readings of what they
+// leave open: on how many readings it fits, and its rms residual's range.
+struct FitVerdict {
+  int fits = 0, readings = 0;
+  int possible = 0;          // readings where it can describe the figures (three programs, its terms positive)
+  double low = 0, high = 0;  // the rms residual, its least and greatest over those
+  // "fits" (on every reading), "does not fit" (on none), or "is undecided"
+  // (on some): never a verdict that one reading alone decides.
+  std::string word() const;
+};
+
 // The reported minutes against the emulated ones (sections_inference.cpp).
 struct SpeedFit {
   struct Point {
     std::string program, scene;
     double emulated = 0, reported = 0;  // seconds a cycle
     double residual_alone = 0, residual = 0;  // (reported - fitted) / reported, fits (a) and (b)
+    std::string reported_by;            // whose figure: programs with the same source and figure share it
   };
   std::string profile;
   std::vector<Point> points;          // one a program with a reported time
   double f_alone = 0, rms_alone = 0;  // (a) reported = f x emulated
   double f = 0, c = 0, rms = 0;       // (b) reported = f x emulated + C
+  // (a) and (b) over the readings (fit_readings): every profile run, and
+  // each reported figure anywhere within its rounding.
+  FitVerdict alone, shared;
+  std::string readings;  // what the readings were, in words
 };
 
 struct ReportResult {

@@ -49,6 +49,11 @@ void machine_time_section(const ReportInput& in, Document& doc, ReportResult& re
 // A description of the reported minutes fits when its rms relative residual is at most this.
 inline constexpr double kFitTolerance = 0.15;
 SpeedFit fit_speed(const std::vector<Run>& runs, const std::string& profile);
+// fit.alone and fit.shared: (a) and (b) judged on every reading of what the
+// figures leave open: each of `profiles` run, and each reported figure at five
+// places within the rounding it is written to (whole minutes: half a minute
+// either way), the programs that share a figure moving together.
+void fit_readings(const std::vector<Run>& runs, const std::vector<std::string>& profiles, SpeedFit& fit);
 void inference_section(const ReportInput& in, Document& doc, ReportResult& result);
 
 // ---- sections_gas.cpp ----

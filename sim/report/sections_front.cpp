@@ -1,7 +1,8 @@
 // The report's first screen (what was reproduced, from which text, when, by
 // which build, and what it found) and its glossary. Every sentence of the
 // findings is made from the sections' numbers: a number that changes changes
-// the sentence, including its verdicts (inside or outside, fits or not).
+// the sentence, including its verdicts (inside or outside; fits, does not fit
+// or is undecided over the readings).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -30,7 +31,13 @@ std::string times(double emulated, double reported) {
   return emulated < reported ? fmt::format("{} times less", num(reported / emulated, 1)) : fmt::format("{} times more", num(emulated / reported, 1));
 }
 
-std::string fits(double rms, bool possible) { return possible && rms <= kFitTolerance ? "fits" : "does not fit"; }
+// A description's verdict over the readings, and how far its rms moves over them.
+std::string across(const FitVerdict& v) {
+  if (v.readings == 0) return "";
+  const std::string others = v.possible == v.readings ? "" : fmt::format(", {} where a term is not positive", v.readings - v.possible);
+  if (v.possible == 0) return fmt::format("; fitting on 0 of {} readings{}", v.readings, others);
+  return fmt::format("; {:.1f}% to {:.1f}%, fitting on {} of {} readings{}", 100 * v.low, 100 * v.high, v.fits, v.readings, others);
+}
 
 }  // namespace
 
@@ -55,11 +62,12 @@ std::vector<std::string> findings_lines(const ReportResult& r, const Robustness&
   const SpeedFit& f = r.fit;
   if (!f.points.empty())
     out.push_back(fmt::format("**What the reported minutes imply** ({} programs, profile {}): one speed factor for all {} (f = {}, rms "
-                              "residual {:.1f}%); a factor with a cost a cycle shared by all {} (f = {}, C = {} min, rms residual {:.1f}%; "
-                              "a description fits within {:.0f}%).",
-                              f.points.size(), f.profile, fits(f.rms_alone, f.points.size() >= 3), num(f.f_alone, 2), 100 * f.rms_alone,
-                              fits(f.rms, f.points.size() >= 3 && f.f > 0 && f.c > 0), num(f.f, 2), num(f.c / 60, 2), 100 * f.rms,
-                              100 * kFitTolerance));
+                              "residual {:.1f}%{}); a factor with a cost a cycle shared by all {} (f = {}, C = {} min, rms residual {:.1f}%{}); "
+                              "a description fits when its rms is within {:.0f}% on every reading, does not fit when on none, and is undecided between; "
+                              "the readings: {}.",
+                              f.points.size(), f.profile, f.alone.word(), num(f.f_alone, 2), 100 * f.rms_alone, across(f.alone),
+                              f.shared.word(), num(f.f, 2), num(f.c / 60, 2), 100 * f.rms, across(f.shared), 100 * kFitTolerance,
+                              f.readings.empty() ? "none" : f.readings));
   out.push_back(fmt::format("**The emulator against its 40-bit models**: {} words differ over {} runs{}.", r.differing_words, r.timing.size(),
                             r.stopped ? " (a run stopped early)" : ""));
   // The quantity that moves least over the readings (relative range), and the statements' tally.

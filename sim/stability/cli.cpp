@@ -55,7 +55,7 @@ void register_robustness_command(CLI::App& bench) {
   cmd->add_option("--out", a->out, "Output folder (default: out/robustness)");
   cmd->add_option("-j,--threads", a->threads, "Runs at once (default: 2)")->check(CLI::Range(1, 64));
   cmd->add_option("--flow-time", a->flow_time, "Flow time of every run (default: 12.5, --quick 6.25)")->check(CLI::Range(2.5, 100.0));
-  cmd->callback([a] {
+  cmd->callback([a, cmd] {
     report::RobustnessOptions o;
     o.full = !a->quick;
     o.threads = a->threads;
@@ -66,7 +66,7 @@ void register_robustness_command(CLI::App& bench) {
     guarded("bench robustness", [&] {
       // Checked before the study, written at its end (emulator/files/outputs.hpp).
       Outputs outputs;
-      make_output_folder(a->out);
+      make_output_folder(a->out, cmd->count("--out") == 0);  // the default, out/..., with its parent
       outputs.check(a->out + "/robustness.md");
       const report::Robustness r = report::study_robustness(o);
       outputs.put(a->out + "/robustness.md", report::robustness_markdown(r));
@@ -87,7 +87,7 @@ void register_stability_commands(CLI::App& bench) {
   cmd->add_option("--emulated-cycles", a->emulated_cycles,
                   "Cycles of the long run on the emulator (default: 10000, --quick 20; 0: none)")
       ->check(CLI::Range(0, 1000000));
-  cmd->callback([a] {
+  cmd->callback([a, cmd] {
     const std::vector<std::string> cases = split_cases(a->cases);
     sim::stability::Options o;
     o.quick = a->quick;
@@ -101,7 +101,7 @@ void register_stability_commands(CLI::App& bench) {
       // The folder and the report checked before the runs; the report and
       // its plots written together at the end (emulator/files/outputs.hpp).
       Outputs outputs;
-      make_output_folder(a->out);
+      make_output_folder(a->out, cmd->count("--out") == 0);  // the default, out/..., with its parent
       outputs.check(a->out + "/stability.md");
       const sim::stability::StabilityReport r = sim::stability::make_stability_report(o, cases, command, emulated);
       for (const auto& [name, bytes] : r.files) {

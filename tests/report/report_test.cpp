@@ -521,13 +521,23 @@ TEST(Findings, FollowTheNumbers) {
   EXPECT_EQ(line(1).find("neighbour_tight"), std::string::npos) << line(1);  // in the band's line already
   r.timing[2].minutes = 2.6;
   EXPECT_NE(line(1).find("2.60 min a cycle against the reported 2 (1.3 times more)"), std::string::npos) << line(1);
-  EXPECT_NE(line(2).find("one speed factor for all does not fit (f = 1.90, rms residual 67.0%)"), std::string::npos) << line(2);
-  EXPECT_NE(line(2).find("shared by all fits (f = 0.52, C = 2.30 min, rms residual 12.0%; a description fits within 15%)"), std::string::npos) << line(2);
-  r.fit.rms_alone = 0.1, r.fit.rms = 0.4;
+  // The verdicts are the readings' (fit_readings): the rms on the stated figures is shown, not judged alone.
+  r.fit.alone = {0, 125, 125, 0.5, 0.8}, r.fit.shared = {125, 125, 125, 0.05, 0.14};
+  r.fit.readings = "profile maniac, each figure within its rounding";
+  EXPECT_NE(line(2).find("one speed factor for all does not fit (f = 1.90, rms residual 67.0%; 50.0% to 80.0%, fitting on 0 of 125 readings)"),
+            std::string::npos) << line(2);
+  EXPECT_NE(line(2).find("shared by all fits (f = 0.52, C = 2.30 min, rms residual 12.0%; 5.0% to 14.0%, fitting on 125 of 125 readings)"),
+            std::string::npos) << line(2);
+  EXPECT_NE(line(2).find("within 15% on every reading"), std::string::npos) << line(2);
+  EXPECT_NE(line(2).find("the readings: profile maniac, each figure within its rounding."), std::string::npos) << line(2);
+  r.fit.alone = {125, 125, 125, 0.05, 0.1}, r.fit.shared = {0, 125, 120, 0.2, 0.4};
   EXPECT_NE(line(2).find("one speed factor for all fits"), std::string::npos) << line(2);
-  EXPECT_NE(line(2).find("shared by all does not fit"), std::string::npos) << line(2);
-  r.fit.rms = 0.1, r.fit.c = -5;
-  EXPECT_NE(line(2).find("shared by all does not fit"), std::string::npos) << line(2);  // a negative cost is no description
+  EXPECT_NE(line(2).find("shared by all does not fit (f = 0.52, C = 2.30 min, rms residual 12.0%; 20.0% to 40.0%, fitting on 0 of 125 "
+                         "readings, 5 where a term is not positive)"),
+            std::string::npos) << line(2);
+  r.fit.rms = 0.155, r.fit.shared = {40, 125, 124, 0.08, 0.3};  // half a per cent over the tolerance on the stated figures
+  EXPECT_NE(line(2).find("shared by all is undecided (f = 0.52, C = 2.30 min, rms residual 15.5%; 8.0% to 30.0%, fitting on 40 of 125 readings, 1 where"),
+            std::string::npos) << line(2);
   EXPECT_NE(line(3).find("0 words differ over 4 runs."), std::string::npos) << line(3);
   r.differing_words = 7;
   EXPECT_NE(line(3).find("7 words differ"), std::string::npos) << line(3);
@@ -636,6 +646,69 @@ TEST(SpeedFit, OneFactorAndAFactorWithACost) {
   EXPECT_GT(fit.rms_alone, 0.1);
   // Runs under another profile are not in the fit.
   EXPECT_TRUE(fit_speed({timed_run("neighbour", 100)}, "ias").points.empty());
+}
+
+// The report's own numbers (profile maniac, 100 cycles): the shared-cost fit
+// is 15.5% rms on the figures as stated, half a per cent over the tolerance,
+// which the report called "does not fit". Over the readings of the round 1953
+// figures it fits on some and not on others: undecided, not a verdict.
+TEST(SpeedFit, AVerdictOnAHairIsUndecided) {
+  const std::vector<report::Run> runs = {timed_run("neighbour", 4.15 * 60), timed_run("neighbour-tight", 0.95 * 60), timed_run("jacobian", 0.36 * 60),
+                                 timed_run("metropolis", 0.88 * 60)};
+  SpeedFit fit = fit_speed(runs, "maniac");
+  ASSERT_EQ(fit.points.size(), 4u);
+  ASSERT_GT(fit.rms, kFitTolerance);          // the stated figures alone: just outside
+  ASSERT_LT(fit.rms, kFitTolerance + 0.01);
+  fit_readings(runs, {"maniac"}, fit);
+  // Three figures (LA-1557's 3 minutes shared by the two neighbour programs,
+  // its 2 minutes, Metropolis et al.'s 3 minutes), each at five places.
+  EXPECT_EQ(fit.shared.readings, 125);
+  EXPECT_EQ(fit.alone.readings, 125);
+  EXPECT_LE(fit.shared.low, fit.rms);
+  EXPECT_GE(fit.shared.high, fit.rms);
+  EXPECT_GT(fit.shared.fits, 0);
+  EXPECT_LT(fit.shared.fits, fit.shared.readings);
+  EXPECT_EQ(fit.shared.word(), "is undecided");
+  EXPECT_EQ(fit.alone.word(), "does not fit");  // 67%: no reading comes near
+  EXPECT_GT(fit.alone.low, kFitTolerance);
+  EXPECT_NE(fit.readings.find("profile maniac"), std::string::npos) << fit.readings;
+  // The findings say so, with the range the verdict rests on.
+  ReportResult r;
+  r.fit = fit;
+  const std::vector<std::string> lines = findings_lines(r, Robustness{}, "maniac");
+  const auto line = std::find_if(lines.begin(), lines.end(), [](const std::string& l) { return l.find("reported minutes imply") != std::string::npos; });
+  ASSERT_NE(line, lines.end());
+  EXPECT_NE(line->find("shared by all is undecided (f = 0.20"), std::string::npos) << *line;
+  EXPECT_EQ(line->find("shared by all does not fit"), std::string::npos) << *line;
+  EXPECT_NE(line->find(fmt::format("fitting on {} of 125 readings", fit.shared.fits)), std::string::npos) << *line;
+  // A second profile doubles the readings; a run under no profile asked adds none.
+  std::vector<report::Run> both = runs;
+  for (report::Run r2 : runs) r2.profile = "ias", r2.cycles_time = r2.cycles_time * 9 / 10, both.push_back(r2);
+  fit_readings(both, {"maniac", "ias"}, fit);
+  EXPECT_EQ(fit.shared.readings, 250);
+  EXPECT_NE(fit.readings.find("profiles maniac and ias"), std::string::npos) << fit.readings;
+  fit_readings(both, {"maniac"}, fit);
+  EXPECT_EQ(fit.shared.readings, 125);
+}
+
+TEST(SpeedFit, AVerdictIsEveryReadingsOrNone) {
+  FitVerdict v;
+  EXPECT_EQ(v.word(), "is not judged");
+  v.readings = 10;
+  EXPECT_EQ(v.word(), "does not fit");
+  v.fits = 1;
+  EXPECT_EQ(v.word(), "is undecided");
+  v.fits = 9;
+  EXPECT_EQ(v.word(), "is undecided");
+  v.fits = 10;
+  EXPECT_EQ(v.word(), "fits");
+  // Two programs cannot judge a two-term description: no reading fits.
+  SpeedFit fit = fit_speed({timed_run("neighbour", 90), timed_run("jacobian", 60)}, "maniac");
+  fit_readings({timed_run("neighbour", 90), timed_run("jacobian", 60)}, {"maniac"}, fit);
+  EXPECT_EQ(fit.shared.readings, 25);
+  EXPECT_EQ(fit.shared.possible, 0);
+  EXPECT_EQ(fit.shared.word(), "does not fit");
+  EXPECT_EQ(fit.alone.word(), "does not fit");
 }
 
 }  // namespace

@@ -45,6 +45,36 @@ TEST_F(OutputsTest, AnOutputThatIsAnInputOrNamedTwiceIsRefusedAtOnce) {
   EXPECT_EQ(read_file(at("prog.mas")), "source\n");
 }
 
+// An output folder is made in an existing folder only: a mistyped parent
+// (--out reslts/run1) is an error that makes nothing, as it is for a file.
+TEST_F(OutputsTest, AnOutputFolderIsMadeOnlyInsideAnExistingOne) {
+  make_output_folder(at("out"));
+  EXPECT_TRUE(fs::is_directory(dir_ / "out"));
+  make_output_folder(at("out"));  // there already
+  make_output_folder(at("snap") + "/");
+  EXPECT_TRUE(fs::is_directory(dir_ / "snap"));
+  try {
+    make_output_folder(at("typo/run1"));
+    ADD_FAILURE() << "a folder made in a missing one";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot make the folder " + at("typo/run1") + ": the folder " + at("typo") +
+                                         " does not exist (expected a new folder inside an existing one: make " + at("typo") + " first)");
+  }
+  EXPECT_THROW(make_output_folder(at("typo/deeper/run1")), std::runtime_error);
+  EXPECT_EQ(names(), (std::vector<std::string>{"out", "snap"}));  // nothing made
+  // A file in the way is named.
+  write_file_atomically(at("file"), "x\n");
+  try {
+    make_output_folder(at("file/run1"));
+    ADD_FAILURE() << "a folder made in a file";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(at("file") + " is not a folder"), std::string::npos) << e.what();
+  }
+  // A command's own default (out/stability) is made with its parents.
+  make_output_folder(at("a/b/c"), true);
+  EXPECT_TRUE(fs::is_directory(dir_ / "a" / "b" / "c"));
+}
+
 TEST_F(OutputsTest, OneOutputThatCannotBeWrittenTakesTheOthersWithIt) {
   ASSERT_TRUE(fs::is_character_file("/dev/full"));
   write_file_atomically(at("b.txt"), "old\n");
@@ -110,7 +140,8 @@ TEST_F(OutputsTest, AFolderIsCheckedBeforeTheWork) {
   };
   EXPECT_EQ(message(at("out")), "cannot replace the folder " + at("out") +
                                     ": it holds notes.txt, which this command does not write (expected an empty folder or one it wrote)");
-  EXPECT_EQ(message(at("no/such")), "cannot write the folder " + at("no/such") + ": the folder " + at("no") + " does not exist");
+  EXPECT_EQ(message(at("no/such")), "cannot write the folder " + at("no/such") + ": the folder " + at("no") +
+                                        " does not exist (expected a new folder inside an existing one: make " + at("no") + " first)");
   EXPECT_EQ(message(at("out/notes.txt/x")), "cannot write the folder " + at("out/notes.txt/x") + ": " + at("out/notes.txt") + " is not a folder");
   EXPECT_EQ(read_file(at("out/notes.txt")), "mine\n");
 }
