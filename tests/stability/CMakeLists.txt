@@ -16,3 +16,11 @@ target_link_libraries(stability_tests PRIVATE maniac_stability)
 add_test(NAME stability.quick_report
          COMMAND maniac bench stability --quick --out ${CMAKE_CURRENT_BINARY_DIR}/quick-report)
 set_tests_properties(stability.quick_report PROPERTIES ENVIRONMENT "MANIAC_HOME=${PROJECT_SOURCE_DIR}" LABELS stability TIMEOUT 300)
+
+# A command's own default folder (out/robustness) is made with its parent, in
+# a fresh folder; a folder one names is made only inside an existing one
+# (tests/bad-input/cases.toml, *_parent_missing).
+add_test(NAME stability.robustness_default_folder
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=0 "-DREGEX=wrote out/robustness/robustness.md" -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/robustness-default
+                 -P ${PROJECT_SOURCE_DIR}/tests/emulator/cli/expect.cmake -- $<TARGET_FILE:maniac> bench robustness --quick)
+set_tests_properties(stability.robustness_default_folder PROPERTIES ENVIRONMENT "MANIAC_HOME=${PROJECT_SOURCE_DIR}" LABELS stability)
