@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <limits>
+#include <optional>
 
 #include "emulator/files/atomic_file.hpp"
 #include "emulator/charset.hpp"
@@ -57,6 +58,8 @@ struct StateCodec {
     out += fmt::format("registers {} {}\n", octal_word(m.a), octal_word(m.r));
     out += fmt::format("control {}\n", slot_text(m.control));
     out += fmt::format("overflow {} {} {}\n", m.overflow ? 1 : 0, m.overflows, m.stop_on_overflow ? 1 : 0);
+    for (std::uint32_t s = 0; s <= kSlots; ++s)
+      if (m.overflows_at[s] != 0) out += fmt::format("overflow-at {} {}\n", s, m.overflows_at[s]);
     out += fmt::format("clock {}\norders {}\n", m.clock, m.orders);
     for (std::uint32_t i = 0; i < kMemoryWords; ++i)
       if (m.memory[i] != 0) out += fmt::format("memory {} {}\n", octal(i, 4), octal_word(m.memory[i]));
@@ -72,6 +75,9 @@ struct StateCodec {
     const ReadAround& ra = m.read_around;
     out += fmt::format("read-around {} {} {} {} {} {} {} {}\n", read_around_policy_name(ra.policy_), fmt::format("{:a}", ra.error_rate_),
                        octal(ra.rng_ >> 32, 11), octal(ra.rng_ & 0xffffffffu, 11), ra.until_error(), ra.accesses(), ra.failures_, ra.injected_);
+    // The seed a restart begins from again (ReadAround::restarted), apart from
+    // the line above so that a state written before it was kept still reads.
+    out += fmt::format("read-around-seed {} {}\n", octal(ra.seed_ >> 32, 11), octal(ra.seed_ & 0xffffffffu, 11));
     for (std::uint32_t i = 0; i < kMemoryWords; ++i)
       if (ra.worst(i) != 0 || ra.round(i) != -1)
         out += fmt::format("spot {} {} {} {} {}\n", octal(i, 4), ra.disturbed(i), ra.round(i), ra.worst(i), ra.failed(i) ? 1 : 0);
@@ -126,6 +132,7 @@ struct StateCodec {
       if (half != "L" && half != "R") file.fail(l, l.fields[i + 1], fmt::format("half \"{}\"", half), "L or R");
       return 2 * word + (half == "R" ? 1u : 0u);
     };
+    std::optional<std::uint64_t> seed;  // absent from states written before it was kept: the default, 1
     struct Ledger { std::uint32_t slot; std::uint64_t executions; Nanoseconds extra; std::uint32_t cost; std::uint8_t cls; };
     std::vector<Ledger> ledger;
     for (size_t i = 1; i < lines.size(); ++i) {
@@ -144,6 +151,9 @@ struct StateCodec {
         m.overflow = num(l, 1, 0, 1, "flag") == 1;
         m.overflows = static_cast<std::uint64_t>(num(l, 2, 0, kMax, "count"));
         m.stop_on_overflow = num(l, 3, 0, 1, "flag") == 1;
+      } else if (key == "overflow-at") {  // absent from states written before they were kept: none
+        need(3, "overflow-at SLOT COUNT");
+        m.overflows_at[static_cast<std::size_t>(num(l, 1, 0, kSlots, "slot"))] = static_cast<std::uint64_t>(num(l, 2, 1, kMax, "count"));
       } else if (key == "clock") {
         need(2, "clock NANOSECONDS");
         m.clock = num(l, 1, 0, kMax, "clock");
@@ -182,6 +192,9 @@ struct StateCodec {
         ra.accesses_ = static_cast<std::uint64_t>(num(l, 6, 0, kMax, "count"));
         ra.failures_ = static_cast<std::uint64_t>(num(l, 7, 0, kMax, "count"));
         ra.injected_ = static_cast<std::uint64_t>(num(l, 8, 0, kMax, "count"));
+      } else if (key == "read-around-seed") {
+        need(3, "read-around-seed SEED-HIGH SEED-LOW");
+        seed = (file.octal(l, l.fields[1], std::uint64_t{1} << 32, "seed") << 32) | file.octal(l, l.fields[2], std::uint64_t{1} << 32, "seed");
       } else if (key == "spot") {
         need(6, "spot ADDRESS DISTURBED ROUND WORST FAILED");
         ReadAround& ra = m.read_around;
@@ -224,6 +237,7 @@ struct StateCodec {
         file.fail(l, l.fields[0], fmt::format("unknown entry \"{}\"", key), "a saved-state entry (docs/machine.md)");
       }
     }
+    if (seed) m.read_around.seed_ = *seed;  // after the read-around entry, which makes the model anew
     for (std::uint32_t s = 0; s <= kSlots; ++s) m.cells_[s].slot = m.decode(s);
     m.decoded_.fill(1);
     // Executions counted under a decode the memory no longer holds are folded,

@@ -106,6 +106,45 @@ TEST(SavedState, RejectsATruncatedOrCorruptedFile) {
             "missing.state:2:9: error: profile \"mania/c\" cannot be used (expected a profile name or a readable profile file)");
 }
 
+// The read-around seed (what a restart begins from) and the overflows by the
+// slot of their order were not saved: a restored machine restarted with seed 1
+// and reported no overflow by address.
+TEST(SavedState, KeepsTheReadAroundSeedAndTheOverflowsBySlot) {
+  Machine m = loaded(ReadAroundPolicy::Off);
+  constexpr std::uint64_t kSeed = 0xfedcba9876543210ull;  // both halves, the high bit set
+  m.read_around = ReadAround(m.profile(), ReadAroundPolicy::Inject, 1e-3, kSeed);
+  ASSERT_EQ(m.run({20, 0}).reason, StopReason::OrderLimit);
+  m.overflows_at[5] = 3;
+  m.overflows_at[kSlots] = 1;
+  const std::string text = format_state(m);
+  const Machine back = parse_state("kept.state", text);
+  EXPECT_EQ(back.read_around.seed(), kSeed);
+  EXPECT_TRUE(back.read_around.restarted(back.profile()) == m.read_around.restarted(m.profile()));
+  EXPECT_EQ(back.overflows_at, m.overflows_at);
+  EXPECT_EQ(format_state(back), text);
+  // A state written before they were kept: the defaults then, seed 1 and no overflows.
+  std::string old = text.substr(0, text.rfind("checksum "));
+  for (const std::string entry : {"read-around-seed ", "overflow-at ", "overflow-at "}) {
+    const std::size_t at = old.find("\n" + entry);
+    ASSERT_NE(at, std::string::npos) << entry;
+    old.erase(at + 1, old.find('\n', at + 1) - at);
+  }
+  const Machine before = parse_state("old.state", seal(old));
+  EXPECT_EQ(before.read_around.seed(), 1u);
+  EXPECT_EQ(before.overflows_at, (std::array<std::uint64_t, kSlots + 1>{}));
+  EXPECT_EQ(before.memory, back.memory);  // everything else as saved
+  EXPECT_EQ(before.clock, back.clock);
+  EXPECT_EQ(before.read_around.accesses(), back.read_around.accesses());
+  // A bad entry is named.
+  try {
+    parse_state("bad.state", seal(old + "overflow-at 5000 1\n"));
+    ADD_FAILURE() << "accepted a slot past memory";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.state:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("slot"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace maniac
 
