@@ -139,7 +139,8 @@ void glossary_section(Document& doc) {
       "**reading**: one way of filling in what LA-1557 leaves open (time step, walls, tie rule, candidates, ...); the robustness "
       "section runs the statements over many.",
       "**speed factor f, shared cost C**: the two descriptions fitted to the reported minutes: reported = f x emulated, or "
-      "f x emulated + C (C a fixed cost a cycle outside the computation, such as printing).",
+      "f x emulated + C (C a fixed cost a cycle outside the computation, such as printing); each is judged over the readings of the "
+      "round 1953 figures and the profiles: it fits (on every reading), does not fit (on none), or is undecided.",
   });
 }
 

@@ -136,8 +136,8 @@ void fit_readings(const std::vector<Run>& runs, const std::vector<std::string>& 
       count(fit.shared, reading.rms, enough && reading.f > 1e-9 && reading.c > 0);
     }
   }
-  fit.readings = fmt::format("profile{} {}, each reported figure anywhere within the rounding it is written to (whole minutes: half a "
-                             "minute either way, at five places)",
+  fit.readings = fmt::format("profile{} {}, each reported figure anywhere within the rounding it is written to (half its last unit "
+                             "either way: half a minute for a figure in whole minutes), at five places",
                              run.size() == 1 ? "" : "s", fmt::join(run, " and "));
 }
 
