@@ -140,10 +140,12 @@ void register_accuracy(CLI::App& bench) {
   run->callback([jo, out, no_positions] {
     guarded("bench accuracy run", [&] {
       jo->positions = !*no_positions;
-      // The result's folder made (a job list names a results/ folder of its
-      // own, inside its --dir) and the result checked before the run.
+      // The result's folder made, parents and all (a job list names a
+      // results/ folder of its own under its --dir, and its jobs run in any
+      // order on any machine: Slurm, parallel; docs/jobs.md), and the result
+      // checked before the run. The one output file whose folder is made.
       const auto parent = std::filesystem::path(*out).parent_path();
-      if (!parent.empty()) make_output_folder(parent.string());
+      if (!parent.empty()) make_output_folder(parent.string(), true);
       Outputs outputs({sim::resolve_scene_path(jo->scene)});
       outputs.check(*out);
       const auto r = accuracy::run_accuracy_job(*jo, *out);

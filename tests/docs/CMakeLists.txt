@@ -11,7 +11,7 @@ endforeach()
 # An unwritable --out: one plain line naming it, before any run (maniac_cli_test: tests/emulator).
 set(cli ${PROJECT_SOURCE_DIR}/tests/emulator/cli)
 maniac_cli_test(reproduce_unwritable_out 1
-  "^maniac reproduce: cannot write the folder /nonexistent-maniac/x: the folder /nonexistent-maniac does not exist $"
+  "^maniac reproduce: cannot write the folder /nonexistent-maniac/x: the folder /nonexistent-maniac does not exist \\(expected a new folder inside an existing one: make /nonexistent-maniac first\\) $"
   reproduce --out /nonexistent-maniac/x)
 
 # Every command's --help has an example line (the table in sim/app/app.cpp, or the command's own footer).
