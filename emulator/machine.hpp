@@ -183,7 +183,7 @@ class Machine {
   std::array<Word, kMemoryWords> memory{};
   // The overflows by the slot of the order whose result left the word, so a
   // program that relies on the adder's wrap can tell its wraps from a real
-  // overflow. Counted since the load or reset (not kept in a saved state).
+  // overflow. Counted since the load or reset (kept in a saved state).
   std::array<std::uint64_t, kSlots + 1> overflows_at{};
   Drum drum;
   Tape tape;
