@@ -183,7 +183,7 @@ class Machine {
   std::array<Word, kMemoryWords> memory{};
   // The overflows by the slot of the order whose result left the word, so a
   // program that relies on the adder's wrap can tell its wraps from a real
-  // overflow. Counted since the load or reset (not kept in a saved state).
+  // overflow. Counted since the load or reset (kept in a saved state).
   std::array<std::uint64_t, kSlots + 1> overflows_at{};
   Drum drum;
   Tape tape;
@@ -205,6 +205,7 @@ class Machine {
   // trace or the history shows, so it shows what runs.
   Order order_to_run(std::uint32_t slot) const;
   Word word_to_run(std::uint32_t slot) const;  // slot's word with that order in its half (past memory: 0)
+  Order order_run(std::uint32_t slot) const;   // the order that ran at slot (a buffered right order as it was fetched)
 
   bool operator==(const Machine& other) const;  // architectural state, clock and ledger
 
