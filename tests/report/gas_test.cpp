@@ -5,7 +5,6 @@
 // light enough to read, its panels' labels kept apart.
 #include "sim/report/gas.hpp"
 
-#include <cairo.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +13,7 @@
 #include "sim/programs/metropolis40.hpp"
 #include "sim/programs/program.hpp"
 #include "sim/report/canvas.hpp"
+#include "tests/report/png_pixels.hpp"
 #include "sim/simulation.hpp"
 
 namespace maniac::report {
@@ -22,45 +22,6 @@ namespace {
 using sim::PictureFrame;
 using sim::Scene;
 using sim::WallModel;
-
-// A decoded PNG's pixels, 0-1 a channel.
-class Pixels {
- public:
-  explicit Pixels(const std::string& png) {
-    struct Reader {
-      const std::string* s;
-      std::size_t at = 0;
-    } reader{&png};
-    const auto read = [](void* closure, unsigned char* data, unsigned int length) -> cairo_status_t {
-      auto* r = static_cast<Reader*>(closure);
-      if (r->at + length > r->s->size()) return CAIRO_STATUS_READ_ERROR;
-      std::copy_n(r->s->data() + r->at, length, data);
-      r->at += length;
-      return CAIRO_STATUS_SUCCESS;
-    };
-    surface_ = cairo_image_surface_create_from_png_stream(read, &reader);
-    EXPECT_EQ(cairo_surface_status(surface_), CAIRO_STATUS_SUCCESS);
-  }
-  ~Pixels() { cairo_surface_destroy(surface_); }
-  Pixels(const Pixels&) = delete;
-  Pixels& operator=(const Pixels&) = delete;
-  int width() const { return cairo_image_surface_get_width(surface_); }
-  int height() const { return cairo_image_surface_get_height(surface_); }
-  Colour at(int x, int y) const {
-    const unsigned char* row = cairo_image_surface_get_data(surface_) + static_cast<std::ptrdiff_t>(y) * cairo_image_surface_get_stride(surface_);
-    const std::uint32_t p = reinterpret_cast<const std::uint32_t*>(row)[x];
-    return {((p >> 16) & 255) / 255.0, ((p >> 8) & 255) / 255.0, (p & 255) / 255.0};
-  }
-  int count(const std::function<bool(Colour)>& is) const {
-    int n = 0;
-    for (int y = 0; y < height(); ++y)
-      for (int x = 0; x < width(); ++x) n += is(at(x, y));
-    return n;
-  }
-
- private:
-  cairo_surface_t* surface_;
-};
 
 bool near(Colour a, Colour b, double by = 0.04) { return std::fabs(a.r - b.r) < by && std::fabs(a.g - b.g) < by && std::fabs(a.b - b.b) < by; }
 bool dark(Colour c, double below = 0.3) { return c.r < below && c.g < below && c.b < below; }
@@ -84,6 +45,7 @@ TEST(GasPicture, TheMetropolisDisksInTheirOwnBoxToScale) {
   for (std::size_t i = 0; i < s.state.size(); ++i) s.state.x[i] = sim::met40::box(lay.x[i]), s.state.y[i] = sim::met40::box(lay.y[i]);
   const GasPicture g = render_gas(scene, f, {}, {s}, "t");
   const Pixels px(g.png);
+  ASSERT_TRUE(px.decoded());
   const double box_pixels = std::pow(220.0, 2);  // the smallest panel gas.cpp draws (11 px a spacing would be 154)
   // The disks' colour, their outlines and anti-aliased edges included (blue over red; the text and the sides are grey).
   const double covered = px.count([](Colour c) { return c.b > c.r + 0.15; }) / box_pixels;
@@ -118,6 +80,7 @@ TEST(GasPicture, AnOpenSideIsNotDrawnAsAWall) {
   const Scene open = sim::load_scene(sim::resolve_scene_path("problem1"), {"walls.bottom=open"});
   const Pixels w(render_gas(walled, sim::vessel_frame(walled), {}, start_of(walled), "t").png);
   const Pixels o(render_gas(open, sim::vessel_frame(open), {}, start_of(open), "t").png);
+  ASSERT_TRUE(w.decoded() && o.decoded());
   const int row = bottom_wall_row(w);
   const int solid = dark_in_row(w, row) + dark_in_row(w, row + 1);
   EXPECT_GT(solid, 150);  // the panel's width, twice
@@ -152,6 +115,7 @@ TEST(GasPicture, AFinePointVesselIsLegible) {
   ASSERT_EQ(snap.state.size(), static_cast<std::size_t>(16 * 15 * s * s));
   const PictureFrame f = sim::vessel_frame(scene);
   const Pixels px(render_gas(scene, f, {}, {snap, snap, snap}, "t").png);
+  ASSERT_TRUE(px.decoded());
   // The gas: rows of the panels' upper part (all lattice), left of the speed scale.
   double sum = 0;
   int n = 0, black = 0;

@@ -4,7 +4,6 @@
 // interrupted run leaves no report behind.
 #include "sim/report/report.hpp"
 
-#include <cairo.h>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -29,6 +28,7 @@
 #include "sim/report/plot.hpp"
 #include "sim/report/sections.hpp"
 #include "sim/report/statements.hpp"
+#include "tests/report/png_pixels.hpp"
 
 namespace maniac::report {
 namespace {
@@ -59,50 +59,12 @@ std::vector<std::string> row_of(const Block& table, const std::vector<std::strin
 
 // The PNG's size as cairo decodes it; {-1, -1} when it does not decode.
 std::pair<int, int> png_size(const std::string& bytes) {
-  struct Reader {
-    const std::string* s;
-    std::size_t at = 0;
-  } reader{&bytes};
-  const auto read = [](void* closure, unsigned char* data, unsigned int length) -> cairo_status_t {
-    auto* r = static_cast<Reader*>(closure);
-    if (r->at + length > r->s->size()) return CAIRO_STATUS_READ_ERROR;
-    std::copy_n(r->s->data() + r->at, length, data);
-    r->at += length;
-    return CAIRO_STATUS_SUCCESS;
-  };
-  cairo_surface_t* s = cairo_image_surface_create_from_png_stream(read, &reader);
-  std::pair<int, int> out{-1, -1};
-  if (cairo_surface_status(s) == CAIRO_STATUS_SUCCESS) out = {cairo_image_surface_get_width(s), cairo_image_surface_get_height(s)};
-  cairo_surface_destroy(s);
-  return out;
+  const Pixels px(bytes);
+  return {px.width(), px.height()};
 }
 
-// How many of the PNG's pixels `is` takes (channels 0-1); -1 when it does not decode.
-int pixels_that(const std::string& bytes, const std::function<bool(Colour)>& is) {
-  struct Reader {
-    const std::string* s;
-    std::size_t at = 0;
-  } reader{&bytes};
-  const auto read = [](void* closure, unsigned char* data, unsigned int length) -> cairo_status_t {
-    auto* r = static_cast<Reader*>(closure);
-    if (r->at + length > r->s->size()) return CAIRO_STATUS_READ_ERROR;
-    std::copy_n(r->s->data() + r->at, length, data);
-    r->at += length;
-    return CAIRO_STATUS_SUCCESS;
-  };
-  cairo_surface_t* s = cairo_image_surface_create_from_png_stream(read, &reader);
-  int n = -1;
-  if (cairo_surface_status(s) == CAIRO_STATUS_SUCCESS) {
-    n = 0;
-    for (int y = 0; y < cairo_image_surface_get_height(s); ++y) {
-      const auto* row = reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(s) + static_cast<std::ptrdiff_t>(y) * cairo_image_surface_get_stride(s));
-      for (int x = 0; x < cairo_image_surface_get_width(s); ++x)
-        n += is({((row[x] >> 16) & 255) / 255.0, ((row[x] >> 8) & 255) / 255.0, (row[x] & 255) / 255.0});
-    }
-  }
-  cairo_surface_destroy(s);
-  return n;
-}
+// How many of the PNG's pixels `is` takes; -1 when it does not decode.
+int pixels_that(const std::string& bytes, const std::function<bool(Colour)>& is) { return Pixels(bytes).count(is); }
 
 class ThreeCycles : public ::testing::Test {
  protected:
