@@ -38,8 +38,6 @@ namespace {
 
 using namespace maniac::sim;
 
-const std::vector<int> kSnapshotCycles = {0, 12, 24, 36, 100};
-
 // A run stopped because another failed (or the caller's progress threw).
 struct Cancelled : std::runtime_error {
   Cancelled() : std::runtime_error("cancelled") {}
@@ -86,6 +84,14 @@ bool is_report_file(const std::string& name) {
   return name == "report.md" || name == "report.html" || ends(".png") || ends(".csv");
 }
 
+std::vector<int> snapshot_cycles(int cycles) {
+  std::vector<int> out;
+  for (int c : {0, 12, 24, 36, 100})
+    if (c <= cycles) out.push_back(c);
+  if ((out.empty() || out.back() != cycles) && cycles >= 0 && cycles < 100) out.push_back(cycles);  // and the last, once
+  return out;
+}
+
 ReportResult make_report(const ReportOptions& o) {
   // Each part of the job timed: the pool's jobs by their threads, the rest by this one.
   ReportResult result;
@@ -98,9 +104,7 @@ ReportResult make_report(const ReportOptions& o) {
   };
   ReportInput in{o, profile_list(o.profile), {}, {}};  // a bad profile name fails before any work
   check_out_folder(o.out);                            // so does a folder that cannot be written
-  for (int c : kSnapshotCycles)
-    if (c <= o.cycles) in.snapshot_cycles.push_back(c);
-  if (o.cycles < kSnapshotCycles.back()) in.snapshot_cycles.push_back(o.cycles);
+  in.snapshot_cycles = snapshot_cycles(o.cycles);
   std::vector<RunRequest> work;
   for (const std::string& p : in.profiles)
     for (const HistoricalProgram* program : historical_programs())

@@ -110,6 +110,8 @@ struct ReportResult {
   std::vector<JobTime> work;
 };
 
+// The cycles the gas pictures show for a run of `cycles`: 0, 12, 24, 36 and 100 as far as it goes, and its last.
+std::vector<int> snapshot_cycles(int cycles);
 ReportResult make_report(const ReportOptions& options);  // throws std::runtime_error / InputError
 // The names a report folder holds (report.md, report.html, its pictures): an
 // old folder holding only these is replaced whole, anything else refuses it.

@@ -747,3 +747,20 @@ TEST(TimingBands, ProgramsOnOneSceneMakeABand) {
 
 }  // namespace
 }  // namespace maniac::report
+
+namespace maniac::report {
+namespace {
+
+// The pictures' cycles: 0, 12, 24, 36 and 100 as far as the run goes, and its
+// last once (a 12-cycle report showed cycle 12 twice: "0, 12, 12").
+TEST(SnapshotCycles, EachOnceAndTheRunsLast) {
+  EXPECT_EQ(snapshot_cycles(12), (std::vector<int>{0, 12}));
+  EXPECT_EQ(snapshot_cycles(3), (std::vector<int>{0, 3}));
+  EXPECT_EQ(snapshot_cycles(50), (std::vector<int>{0, 12, 24, 36, 50}));
+  EXPECT_EQ(snapshot_cycles(100), (std::vector<int>{0, 12, 24, 36, 100}));
+  EXPECT_EQ(snapshot_cycles(150), (std::vector<int>{0, 12, 24, 36, 100}));
+  EXPECT_EQ(snapshot_cycles(0), (std::vector<int>{0}));
+}
+
+}  // namespace
+}  // namespace maniac::report
