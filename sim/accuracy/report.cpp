@@ -36,6 +36,16 @@ std::vector<std::size_t> pareto_front(const std::vector<double>& seconds, const 
 
 namespace {
 
+// A reference's rule as the report shows it: its scene file by name, not by
+// the folder the sweep happened to run in (the rule, a cache key, keeps the
+// whole path).
+std::string shown_rule(const std::string& rule) {
+  const std::size_t end = rule.find(' ');
+  const std::string scene = rule.substr(0, end);
+  if (scene.empty() || scene.front() != '/') return rule;
+  return std::filesystem::path(scene).filename().string() + (end == std::string::npos ? "" : rule.substr(end));
+}
+
 struct Measure {
   const char* key;    // e_<key> in the results
   const char* title;  // for people
@@ -189,7 +199,7 @@ void write_report(const std::string& merged, const std::string& merged_name, con
     }
     for (const Reference& d : distinct) {
       std::string names;
-      for (const std::string& rule : d.rules) names += (names.empty() ? "" : ", ") + fmt::format("`{}`", rule);
+      for (const std::string& rule : d.rules) names += (names.empty() ? "" : ", ") + fmt::format("`{}`", shown_rule(rule));
       if (d.rules.size() > 1) names += fmt::format(" ({} rules, one reference: the same numbers)", d.rules.size());
       md += fmt::format("| {} |", names) + d.cells;
     }

@@ -116,7 +116,7 @@ TEST(Report, DrawsOnlyWhatAConvergedReferenceMeasures) {
 // The selection panel's references: results written with one reference
 // under several rules (before job.cpp dropped the refresh keys modern mode
 // ignores) are one row with its count; a reference with other numbers stays a
-// row of its own.
+// row of its own, its scene by file name (not the folder the sweep ran in).
 TEST(Report, OneReferenceUnderSeveralRulesIsOneRow) {
   const auto point = [](const std::string& label, const std::string& rule, double d) {
     Result r;
@@ -133,7 +133,7 @@ TEST(Report, OneReferenceUnderSeveralRulesIsOneRow) {
   write_file_atomically(merged, json_line(point("every 10", "p.toml refresh=every 10 modern", 0.00689)) +
                                     json_line(point("moved", "p.toml refresh=moved modern", 0.00689)) +
                                     json_line(point("never", "p.toml modern", 0.00689)) +
-                                    json_line(point("other", "p.toml metric=euclidean modern", 0.005)));
+                                    json_line(point("other", "/where/the/sweep/ran/p.toml metric=euclidean modern", 0.005)));
   Outputs outputs({merged});
   check_report_outputs(dir + "/out", outputs);
   write_report(read_file(merged), merged, dir + "/out", "test", outputs);
